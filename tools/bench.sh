@@ -45,3 +45,22 @@ if [ -x "$build/bin/bench_nmea" ]; then
 	ours=$(awk '$1 == "ais" { print $2 }' "$out/nmea.txt"); theirs=$(peer "-u -j" "$out/mixed.ais" "$n_ais")
 	printf '%-12s %16s %16s %7.1fx %22s\n' "AIS msgs" "$ours" "$theirs" "$(echo "$ours $theirs" | awk '{ print $1 / $2 }')" "$(awk '$1 == "ais" { print $4 }' "$out/nmea.txt") in $n_ais"
 fi
+
+if [ -x "$build/bin/bench_fusion" ]; then
+	"$build/bin/bench_fusion" > "$out/fusion.txt"
+	v() { awk -v k="$1" '$1 == k { print $2 }' "$out/fusion.txt"; }
+	echo
+	echo "Fusion filter (service/fusion), 18 error states, median of 31 x 5000-20000 calls"
+	printf '%-34s %10s\n' "" "us"
+	for k in predict mechanize update_gnss_position update_gnss_velocity update_heading pose_at_400ms_ahead; do
+		printf '%-34s %10s\n' "$k" "$(v $k)"
+	done
+	printf '%-34s %10s %7.1fx\n' "peer: dense Phi P Phi^T + Q" "$(v predict_dense)" "$(echo "$(v predict_dense) $(v predict)" | awk '{ print $1 / $2 }')"
+	printf '%-34s %10s\n' "replay, IMU samples/s" "$(v replay_imu_samples_per_s)"
+	echo "1000 Hz IMU: $(echo "$(v predict) $(v mechanize)" | awk '{ printf "%.2f", ($1 + $2) * 1000 / 1e4 }') % of one core for predict + mechanize"
+fi
+
+if [ -x "$build/tests/camera_encode_cost" ]; then
+	echo
+	"$build/tests/camera_encode_cost"
+fi

@@ -4,7 +4,7 @@
 # (38400 Bd) and the gyro compass repeater output (4800 Bd), on the UARTs
 # that deploy/udev names /dev/bb-*; an ICM-42688-P IMU on i2c-1 with its
 # data-ready interrupt on GPIO 24; the GNSS PPS on GPIO 18; a USB camera at
-# 1920x1080. Output on the HDMI monitor at the conning position; whole
+# 1920x1080. Lines as in docs/HARDWARE.md. Output on the HDMI monitor at the conning position; whole
 # voyages are recorded.
 #
 # Frame s: x forward, y to port, z up; origin at the aft perpendicular, on
@@ -39,6 +39,7 @@ sensors:
     accel_range_g: 4
     gyro_range_dps: 500
     drdy_gpio_line: 24
+    failed_after_ms: 2000
   gpio:
     chip: gpiochip0
     pps_line: 18
@@ -46,7 +47,7 @@ sensors:
     led_target:
       blue_line: 5
       red_line: 6
-      green_line: 13
+      green_line: 16
     camera_trigger_line: -1
   camera:
     backend: v4l2
@@ -55,6 +56,7 @@ sensors:
     height_px: 1080
     fps: 30
     pixel_format: mjpeg
+    record_format: jpeg
     record_jpeg_quality: 85
 
 installation:

@@ -40,7 +40,7 @@ void bb_nmea_gnss_fix_init(struct bb_gnss_fix *fix, uint64_t t_rx_ns, uint64_t l
 	for (i = 0; i < 3; i++)
 		fix->vel_ned_m_s[i] = NAN;
 	fix->sog_m_s = fix->cog_rad = NAN;
-	fix->hacc_m = fix->vacc_m = fix->hdop = NAN;
+	fix->hacc_m = fix->vacc_m = fix->hdop = fix->mag_variation_rad = NAN;
 	fix->fix_quality = BB_GNSS_NO_FIX;
 }
 
@@ -121,6 +121,8 @@ int bb_nmea_gnss_fix_merge(struct bb_gnss_fix *fix, const struct bb_nmea_message
 		if (bb_nmea_utc_ns(&m->rmc.date, m->rmc.time_ns, &utc) == 0)
 			fix->t_utc_ns = utc;
 		set_motion(fix, m->rmc.sog_m_s, m->rmc.cog_deg);
+		if (!isnan(m->rmc.variation_deg))
+			fix->mag_variation_rad = (float)(m->rmc.variation_deg * (3.14159265358979323846 / 180.0));
 		if (fix->fix_quality == BB_GNSS_NO_FIX)
 			fix->fix_quality = faa_quality(m->rmc.mode);
 		return 0;

@@ -19,6 +19,7 @@ int cmdVersion(int argc, char **argv);
 int cmdCheckConfig(int argc, char **argv);
 int cmdConfigSchema(int argc, char **argv);
 int cmdRecord(int argc, char **argv);
+int cmdProbe(int argc, char **argv);
 int cmdReplay(int argc, char **argv);
 int cmdInfo(int argc, char **argv);
 int cmdSim(int argc, char **argv);

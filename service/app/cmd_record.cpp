@@ -81,6 +81,16 @@ int cmdRecord(int argc, char **argv)
 			    p.name.c_str(), (unsigned long long)p.bytes, (unsigned long long)p.reads,
 			    p.is_file ? " (file source)" : "", (unsigned long long)p.reopens,
 			    (unsigned long long)p.open_failures);
+	if (result.imu.configured)
+		std::printf("imu: %llu samples in %llu FIFO reads (%llu bytes), %llu lost, %llu bus errors; %s\n",
+			    (unsigned long long)result.imu.samples, (unsigned long long)result.imu.bursts,
+			    (unsigned long long)result.imu.bytes, (unsigned long long)result.imu.samples_lost,
+			    (unsigned long long)result.imu.bus_errors, result.imu.state.c_str());
+	if (result.camera.configured)
+		std::printf("camera: %llu frames (%llu bytes recorded), %llu dropped, lost %llu times; %s\n",
+			    (unsigned long long)result.camera.frames, (unsigned long long)result.camera.bytes,
+			    (unsigned long long)result.camera.drops, (unsigned long long)result.camera.lost,
+			    result.camera.state.c_str());
 	std::printf("wrote %llu messages to %s\n", (unsigned long long)result.messages,
 		    ro.out_path.c_str());
 	return ret < 0 ? kExitFailure : kExitOk;

@@ -6,6 +6,8 @@
 #include "cli.h"
 #include "recording_scan.h"
 #include "channel_decoder.h"
+#include "fusion_report.h"
+#include "fusion_replay.h"
 
 #include <bb/err.h>
 #include <bb/log/channels.h>
@@ -16,19 +18,24 @@
 #include <cstring>
 #include <ctime>
 #include <getopt.h>
+#include <iostream>
 #include <map>
+#include <memory>
 
 namespace bb::app {
 
 namespace {
 
 const char kUsage[] =
-	"usage: bridgebox replay [--speed max|recorded] [--rate FACTOR] FILE.mcap\n\n"
+	"usage: bridgebox replay [--speed max|recorded] [--rate FACTOR] [--report DIR] FILE.mcap\n\n"
 	"Run a recording's raw sensor data through the drivers' parsing code and\n"
 	"print what was read, per channel.\n\n"
 	"  --speed max       as fast as possible (default)\n"
 	"  --speed recorded  at the pace the data was recorded\n"
-	"  --rate FACTOR     recorded pace times FACTOR (implies --speed recorded)\n";
+	"  --rate FACTOR     recorded pace times FACTOR (implies --speed recorded)\n"
+	"  --report DIR      also run the fusion filter; for a simulated voyage write its\n"
+	"                    errors against the ground truth to DIR (plots, summary.json/.md)\n"
+	"  --settle S        leave the first S seconds out of the 'settled' figures (60)\n";
 
 // Sleep until the recording's log time `t_ns` is due on the wall clock.
 void pace(uint64_t t_ns, uint64_t t0_log_ns, uint64_t t0_wall_ns, double rate)
@@ -48,10 +55,14 @@ int cmdReplay(int argc, char **argv)
 	static const option opts[] = {
 		{"speed", required_argument, nullptr, 's'},
 		{"rate", required_argument, nullptr, 'r'},
+		{"report", required_argument, nullptr, 'R'},
+		{"settle", required_argument, nullptr, 'S'},
 		{"help", no_argument, nullptr, 'h'},
 		{nullptr, 0, nullptr, 0},
 	};
 	double rate = 0.0; // 0: as fast as possible
+	std::string report_dir;
+	double settle_s = 60.0;
 	int c;
 	optind = 1;
 	while ((c = getopt_long(argc, argv, "h", opts, nullptr)) != -1) {
@@ -72,6 +83,15 @@ int cmdReplay(int argc, char **argv)
 				return kExitBadInput;
 			}
 			break;
+		case 'R':
+			report_dir = optarg;
+			break;
+		case 'S':
+			if (!parseSeconds(optarg, &settle_s) || settle_s < 0.0) {
+				std::fprintf(stderr, "bridgebox replay: --settle: '%s' is not a time in seconds\n", optarg);
+				return kExitBadInput;
+			}
+			break;
 		default:
 			return usage(kUsage, c == 'h');
 		}
@@ -84,6 +104,15 @@ int cmdReplay(int argc, char **argv)
 	if (ret < 0)
 		return kExitBadInput;
 
+	std::unique_ptr<FusionReplay> fusion;
+	if (!report_dir.empty()) {
+		fusion = std::make_unique<FusionReplay>();
+		std::string why;
+		if (!fusion->init(reader, &why)) {
+			std::fprintf(stderr, "bridgebox replay: %s: cannot run the filter: %s\n", path.c_str(), why.c_str());
+			return kExitBadInput;
+		}
+	}
 	std::map<uint16_t, ChannelDecoder> serial;
 	uint64_t t0_log = 0, skipped = 0;
 	bool first = true;
@@ -96,6 +125,8 @@ int cmdReplay(int argc, char **argv)
 		}
 		if (rate > 0.0 && m.log_time_ns > t0_log)
 			pace(m.log_time_ns, t0_log, t0_wall, rate);
+		if (fusion)
+			fusion->onMessage(m);
 		const auto ch = reader.channels().find(m.channel_id);
 		if (ch != reader.channels().end() && (ch->second.message_encoding == rec::kSerialEncoding ||
 						      ch->second.message_encoding == rec::kUdpEncoding))
@@ -133,6 +164,23 @@ int cmdReplay(int argc, char **argv)
 	}
 	if (skipped)
 		std::printf("other channels: %llu messages not replayed yet\n", (unsigned long long)skipped);
+	if (fusion) {
+		const FusionReplayResult fr = fusion->finish();
+		const fusion::FusionStatus &st = fr.status;
+		std::printf("fusion: %llu IMU samples, %llu GNSS fixes (%llu fused, %llu rejected), %llu headings "
+			    "(%llu fused, %llu rejected); final %s %s\n",
+			    (unsigned long long)fr.imu_samples, (unsigned long long)fr.gnss_fixes,
+			    (unsigned long long)st.gnss.fused, (unsigned long long)st.gnss.rejected,
+			    (unsigned long long)fr.headings, (unsigned long long)st.heading.fused,
+			    (unsigned long long)st.heading.rejected, fusion::modeName(st.mode),
+			    fusion::reasonsText(st.reasons).c_str());
+		if (!fr.has_truth) {
+			std::fprintf(stderr, "bridgebox replay: %s has no ground truth: no error report\n", path.c_str());
+		} else if ((ret = writeFusionReport(report_dir, fr, settle_s, std::cerr)) < 0) {
+			std::fprintf(stderr, "bridgebox replay: %s: %s\n", report_dir.c_str(), bb_strerror(ret));
+			return kExitFailure;
+		}
+	}
 	const double wall_s = (double)wall_ns / 1e9;
 	const double log_s = (double)(scan.last_log_time_ns - scan.first_log_time_ns) / 1e9;
 	std::fprintf(stderr, "replayed %.3f s of log time in %.3f s of wall time (%.0fx)\n", log_s,

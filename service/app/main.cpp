@@ -3,8 +3,8 @@
 #include "cli.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
-
 
 static void usage(FILE *f)
 {
@@ -16,6 +16,9 @@ static void usage(FILE *f)
 
 int main(int argc, char **argv)
 {
+	// libcamera logs INFO lines on stderr by default; only its errors
+	// belong in ours. An installer's own LIBCAMERA_LOG_LEVELS wins.
+	setenv("LIBCAMERA_LOG_LEVELS", "*:ERROR", 0);
 	if (argc < 2) {
 		usage(stderr);
 		return bb::app::kExitBadInput;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "recorder.h"
 #include "cli.h"
+#include "record_sources.h"
 
 #include <bb/config/config.h>
 #include <bb/err.h>
@@ -174,7 +175,14 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 		}
 		udps.push_back(u);
 	}
-	if (ports.empty() && udps.empty())
+	ImuRecorder imu;
+	CameraRecorder camera;
+	if ((ret = imu.setup(cfg, opts, writer, log)) < 0 || (ret = camera.setup(cfg, opts, writer, log)) < 0) {
+		log << "record: cannot add a channel: " << bb_strerror(ret) << "\n";
+		return ret;
+	}
+	const bool devices = imu.nextDue() != UINT64_MAX || camera.nextDue() != UINT64_MAX;
+	if (ports.empty() && udps.empty() && !devices)
 		log << "record: the configuration has no inputs; recording the session only\n";
 
 	const uint64_t t_start = bb_time_monotonic_ns();
@@ -187,7 +195,7 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 		uint64_t now = bb_time_monotonic_ns();
 		if (t_end && now >= t_end)
 			break;
-		bool all_files_done = !ports.empty();
+		bool all_files_done = !ports.empty() && !devices;
 		std::vector<pollfd> fds;
 		bool pacing = false;
 		for (auto &pp : ports) {
@@ -208,8 +216,19 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 				fds.push_back({bb_udp_fd(u.sock), POLLIN, 0});
 		if (all_files_done)
 			break;
-		poll(fds.data(), fds.size(), pacing ? 10 : 100);
+		if (camera.fd() >= 0)
+			fds.push_back({camera.fd(), POLLIN, 0});
+		int timeout_ms = pacing ? 10 : 100;
+		for (uint64_t due : {imu.nextDue(), camera.nextDue()})
+			if (due != UINT64_MAX)
+				timeout_ms = std::min<int>(timeout_ms, due > now ? (int)((due - now) / BB_NS_PER_MS) : 0);
+		poll(fds.data(), fds.size(), timeout_ms);
 		now = bb_time_monotonic_ns();
+		if ((ret = imu.step(now, writer, result, log)) < 0 || (ret = camera.step(now, writer, result, log)) < 0) {
+			log << "record: write failed: " << bb_strerror(ret) << "\n";
+			write_error = ret;
+			break;
+		}
 
 		for (auto &pp : ports) {
 			Port &p = *pp;
@@ -287,6 +306,8 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 		bb_udp_close(u.sock);
 		result->ports.push_back(u.stats);
 	}
+	imu.finish(result);
+	camera.finish(result);
 	ret = writer.close();
 	if (ret < 0 && !write_error) {
 		log << "record: closing " << opts.out_path << " failed: " << bb_strerror(ret) << "\n";

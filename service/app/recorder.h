@@ -1,13 +1,18 @@
 // SPDX-License-Identifier: MIT
-// The recorder: reads every configured serial input and writes what it read,
-// raw and timestamped, to an MCAP file. `bridgebox record` runs it; tests run
-// it in a thread against pseudo-terminals.
+// The recorder: reads every configured input (serial ports, UDP, the IMU's
+// FIFO, the camera) and writes what it read, raw and timestamped, to an MCAP
+// file. `bridgebox record` runs it; tests run it in a thread against
+// pseudo-terminals, the register model of the IMU and the fake V4L2 device.
 #pragma once
 
+#include <bb/capture/frame_source.h>
 #include <bb/config/config_types.h>
+#include <bb/i2c_bus.h>
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -19,6 +24,21 @@ struct RecordOptions {
 	std::string config_path;      // for relative file-source paths and the bb.config record
 	double duration_s = 0.0;      // 0: until stopped (or until every file source ended)
 	uint64_t reopen_interval_ns = 1000000000; // retry a vanished device this often
+	// How the IMU's bus and the camera are opened; tests put models here.
+	std::function<int(const std::string &path, bb_i2c_bus *bus)> open_imu_bus;
+	std::function<std::unique_ptr<capture::FrameSource>(const CameraSensorConfig &, std::string *why)> open_camera;
+};
+
+struct ImuStats {
+	bool configured = false;
+	uint64_t bursts = 0, bytes = 0, samples = 0, samples_lost = 0, bus_errors = 0;
+	std::string state; // the driver's state at the end: OK, RETRYING, REINIT, FAILED
+};
+
+struct CameraStats {
+	bool configured = false;
+	uint64_t frames = 0, drops = 0, bytes = 0, encode_errors = 0, lost = 0;
+	std::string state;
 };
 
 struct PortStats {
@@ -32,6 +52,8 @@ struct PortStats {
 
 struct RecordResult {
 	std::vector<PortStats> ports;
+	ImuStats imu;
+	CameraStats camera;
 	uint64_t messages = 0;
 };
 

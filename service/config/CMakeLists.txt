@@ -18,6 +18,7 @@ add_library(bb_config STATIC
   bind_sensors.cpp
   bind_installation.cpp
   bind_outputs.cpp
+  bind_fusion.cpp
   cross_checks.cpp
   loader.cpp
   check_config.cpp

@@ -27,6 +27,12 @@ void bindShip(Binder &b, ShipConfig &c);
 
 void bindOverlays(Binder &b, OverlaysConfig &c);
 
+void bindFusion(Binder &b, FusionConfig &c);
+void bindFusionImuNoise(Binder &b, FusionImuNoise &c);
+void bindFusionGnss(Binder &b, FusionGnss &c);
+void bindFusionHeading(Binder &b, FusionHeading &c);
+void bindDeviationEntry(Binder &b, DeviationEntry &c);
+
 void bindOutputs(Binder &b, OutputsConfig &c);
 void bindDisplay(Binder &b, DisplayOutput &c);
 void bindNmeaOutput(Binder &b, NmeaOutput &c);

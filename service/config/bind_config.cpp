@@ -32,6 +32,8 @@ void bindConfig(Binder &b, Config &c)
 	b.section("sensors", c.sensors, bindSensors).doc("Inputs: NMEA ports, IMU, GPIO, camera.");
 	b.section("installation", c.installation, bindInstallation)
 		.doc("Calibration and mounting of the sensors on this ship.");
+	b.section("fusion", c.fusion, bindFusion)
+		.doc("The INS/GNSS/heading filter that estimates where the camera points (docs/FUSION.md).");
 	b.section("overlays", c.overlays, bindOverlays).doc("What is drawn over the camera picture.");
 	b.section("outputs", c.outputs, bindOutputs).doc("Display, NMEA and Modbus outputs, recording.");
 	b.list("charted_aids", c.charted_aids, bindChartedAid).maxItems(10000)
@@ -87,6 +89,11 @@ ModbusOutput::ModbusOutput() { fillDefaults(*this, cfg::bindModbus); }
 RecordingOutput::RecordingOutput() { fillDefaults(*this, cfg::bindRecording); }
 OutputsConfig::OutputsConfig() { fillDefaults(*this, cfg::bindOutputs); }
 ChartedAid::ChartedAid() { fillDefaults(*this, cfg::bindChartedAid); }
+FusionImuNoise::FusionImuNoise() { fillDefaults(*this, cfg::bindFusionImuNoise); }
+FusionGnss::FusionGnss() { fillDefaults(*this, cfg::bindFusionGnss); }
+DeviationEntry::DeviationEntry() { fillDefaults(*this, cfg::bindDeviationEntry); }
+FusionHeading::FusionHeading() { fillDefaults(*this, cfg::bindFusionHeading); }
+FusionConfig::FusionConfig() { fillDefaults(*this, cfg::bindFusion); }
 Config::Config() { fillDefaults(*this, cfg::bindConfig); }
 
 } // namespace bb

@@ -22,6 +22,9 @@ void bindSerialPort(Binder &b, SerialPortConfig &c)
 	b.key("latency_ms", c.latency_ms).def(110).range(0, 2000).unit("ms")
 		.doc("Measurement latency of the talker, subtracted from the receive time of each sentence "
 		     "(t_meas = t_rx - latency). Measure it against PPS.");
+	b.key("heading_sigma_deg", c.heading_sigma_deg).def(0).range(0, 30).unit("deg")
+		.doc("1-sigma noise of the heading this port carries (gyro compass 0.1-0.5, satellite compass 0.1-0.3, "
+		     "magnetic compass 1-3); 0 takes fusion.heading.sigma_deg.");
 	b.key("max_sentence_length", c.max_sentence_length).def(82).range(82, 1024).unit("characters")
 		.doc("Longest accepted sentence, from $ or ! to LF. NMEA 0183 allows 82; raise it for receivers "
 		     "that send longer (proprietary) sentences.");
@@ -57,6 +60,9 @@ void bindImu(Binder &b, ImuConfig &c)
 		.doc("Gyroscope full scale (plus or minus).");
 	b.key("drdy_gpio_line", c.drdy_gpio_line).def(-1).range(-1, 1023)
 		.doc("Line on sensors.gpio.chip wired to the data-ready interrupt; -1: poll the FIFO instead.");
+	b.key("failed_after_ms", c.failed_after_ms).def(2000).range(100, 60000).unit("ms")
+		.doc("After bus errors (NACK, EIO) for this long without a good read, the IMU is reported FAILED and "
+		     "fusion runs without it; the driver keeps re-initialising it in the background.");
 }
 
 void bindLedTarget(Binder &b, LedTargetConfig &c)
@@ -92,6 +98,9 @@ void bindCameraSensor(Binder &b, CameraSensorConfig &c)
 	b.key("height_px", c.height_px).def(1080).range(16, 8192).unit("px").doc("Capture height.");
 	b.key("fps", c.fps_hz).def(30).range(1, 240).unit("Hz").doc("Capture frame rate.");
 	b.key("pixel_format", c.pixel_format).def(PixelFormat::kYuyv).doc("Capture pixel format.");
+	b.key("record_format", c.record_format).def(FrameRecording::kJpeg)
+		.doc("What recordings keep of each frame: jpeg (MJPEG stored as captured, YUV compressed at "
+		     "record_jpeg_quality), raw (the captured pixels: about 4 MB a 1920x1080 YUYV frame), off.");
 	b.key("record_jpeg_quality", c.record_jpeg_quality).def(85).range(1, 100)
 		.doc("JPEG quality of the frames written to recordings (1 smallest, 100 best).");
 }

@@ -56,3 +56,13 @@ bb_add_golden(nmea_decode_skytraq ARGS "nmea-decode|{INPUT}"
   STDERR_MATCH "195 sentences accepted, 99 decoded")
 bb_add_golden(ais_decode_feed ARGS "ais-decode|{INPUT}"
   INPUT ${PROJECT_SOURCE_DIR}/tests/data/nmea-gpsd/ais-nmea.log)
+# `bridgebox probe` on a machine without sensors (CI, this one) lists what
+# it looked for and exits 0; its output depends on the machine, so it is
+# checked for its sections, not against a golden. A broken config is exit 2.
+add_test(NAME probe_without_hardware
+  COMMAND sh -c "${BB_EMULATOR_STR} $<TARGET_FILE:bridgebox> probe > probe.out && grep -q '^IMU (I2C)' probe.out && grep -q '^GPIO' probe.out && grep -q '^Cameras (V4L2)' probe.out && grep -q '^Cameras (libcamera)' probe.out"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(probe_without_hardware PROPERTIES LABELS "replay" TIMEOUT 120)
+bb_add_golden(probe_bad_config ARGS "probe|--config|{INPUT}"
+  INPUT ${PROJECT_SOURCE_DIR}/tests/data/config/bad-unknown-key.yaml EXPECT_RC 2
+  STDERR_MATCH "bad-unknown-key.yaml:11:1: frobnicate: unknown key")

@@ -106,6 +106,11 @@ void bindImu(Binder &b, ImuSpec &c)
 		.unit("deg/s").doc("Full scale.");
 	b.key("fifo_read_interval_ms", c.fifo_read_interval_ms).def(c.fifo_read_interval_ms).range(1, 60).unit("ms")
 		.doc("How often the driver reads the FIFO in a burst (one recorded message per burst).");
+	b.key("fifo_read_jitter_ms", c.fifo_read_jitter_ms).def(c.fifo_read_jitter_ms).range(0, 30).unit("ms")
+		.doc("Each read comes late by a uniform 0..this, as bridgebox's dithered poll timer does. Reads in "
+		     "step with the samples would leave the phase between chip clock and reads unobservable to the "
+		     "timestamper (docs/IMU.md); at least one sample period keeps it observable. Capped at 0.9 of "
+		     "fifo_read_interval_ms so that reads stay in order.");
 	b.key("chip_clock_ppm", c.chip_clock_ppm).def(c.chip_clock_ppm).range(-20000, 20000).unit("ppm")
 		.doc("Error of the chip's sample clock against CLOCK_MONOTONIC.");
 	b.key("p_s_si_m", c.p_s_si_m).def(c.p_s_si_m).range(-600, 600).unit("m").doc("IMU position in the ship frame.");

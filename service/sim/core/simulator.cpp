@@ -102,6 +102,30 @@ std::string installationYaml(const Scenario &s, const WorldScene &scene)
 	c.sensors.imu.odr_hz = s.imu.odr_hz;
 	c.sensors.imu.accel_range_g = s.imu.accel_range_g;
 	c.sensors.imu.gyro_range_dps = s.imu.gyro_range_dps;
+	// The filter is told the simulated sensors' true noise (a matched filter,
+	// as the dissertation's set-1/set-2 runs): what it then reports as its
+	// uncertainty can be checked against the truth (NEES).
+	const ImuNoiseParams n = imuNoiseParams(s.imu.noise);
+	auto atLeast = [](double v, double lo) { return std::max(v, lo); };
+	c.fusion.imu.accel_white_m_s2_rthz = atLeast(n.accel_white_m_s2_rthz, 1e-7);
+	c.fusion.imu.gyro_white_rad_s_rthz = atLeast(n.gyro_white_rad_s_rthz, 1e-8);
+	c.fusion.imu.accel_bias_rw_m_s2_rts = n.accel_bias_rw_m_s2_rts;
+	c.fusion.imu.gyro_bias_rw_rad_s_rts = n.gyro_bias_rw_rad_s_rts;
+	// The turn-on bias is +-the parameter on each axis: 1.5 times it as sigma.
+	c.fusion.imu.accel_bias_sigma_m_s2 = atLeast(1.5 * n.accel_bias_m_s2, 1e-5);
+	c.fusion.imu.gyro_bias_sigma_rad_s = atLeast(1.5 * n.gyro_bias_rad_s, 1e-6);
+	c.fusion.gnss.velocity_sigma_m_s = atLeast(s.gnss.velocity_sigma_m_s, 0.02);
+	c.fusion.gnss.error_sigma_m = s.gnss.horizontal_sigma_m;
+	c.fusion.gnss.error_vertical_sigma_m = s.gnss.vertical_sigma_m;
+	c.fusion.gnss.error_correlation_s = s.gnss.correlation_time_s;
+	c.fusion.heading.sigma_deg = atLeast(s.heading.sigma_deg, 0.01);
+	c.fusion.heading.magnetic_variation_deg = s.heading.variation_deg;
+	if (s.heading.deviation_deg != 0) {
+		DeviationEntry d;
+		d.heading_deg = 0;
+		d.deviation_deg = s.heading.deviation_deg;
+		c.fusion.heading.deviation_table.push_back(d);
+	}
 	c.installation.imu.R_s_imu = s.imu.R_s_imu;
 	c.installation.imu.p_s_si_m = s.imu.p_s_si_m;
 	c.installation.gnss_antenna.p_s_sa_m = s.gnss.p_s_sa_m;
@@ -166,6 +190,12 @@ public:
 				return ret;
 		}
 		flushSerial(end_ns_);
+		if (!fifo_.empty()) {
+			// The driver's last read as it stops: no sample is left behind.
+			emit(end_ns_, imu_ch_, end_ns_, std::string(fifo_.begin(), fifo_.end()));
+			fifo_.clear();
+			st_.imu_reads++;
+		}
 		writeDue(UINT64_MAX);
 		st_.imu_clipped = imu_ ? imu_->clipped() : 0;
 		ret = writer_.close();
@@ -243,7 +273,8 @@ private:
 							       {"odr_hz", std::to_string(s_.imu.odr_hz)},
 							       {"accel_range_g", std::to_string(s_.imu.accel_range_g)},
 							       {"gyro_range_dps", std::to_string(s_.imu.gyro_range_dps)},
-							       {"packet", "3"}, {"simulated", "true"}});
+							       {"packet", "3"}, {"simulated", "true"},
+							       {"simulated_chip_clock_ppm", std::to_string(s_.imu.chip_clock_ppm)}});
 		}
 		auto schema = [&](const char *name) {
 			return (uint16_t)writer_.addSchema(std::string("bb.sim.") + name, rec::kTruthSchemaEncoding,
@@ -290,7 +321,7 @@ private:
 		const double dur = simTime(end_ns_);
 		if (imu_) {
 			push(imu_->sampleTime_ns(o_.t0_mono_ns, 0), Ev::kImuSample, 0);
-			push(monoTime(s_.imu.fifo_read_interval_ms / 1000.0), Ev::kFifoRead, 1);
+			push(fifoReadTime(1), Ev::kFifoRead, 1);
 		} else {
 			push(o_.t0_mono_ns, Ev::kTruthTick, 0);
 		}
@@ -396,7 +427,7 @@ private:
 				fifo_.clear();
 				st_.imu_reads++;
 			}
-			push(monoTime(s_.imu.fifo_read_interval_ms / 1000.0 * (double)(e.index + 1)), Ev::kFifoRead, e.index + 1);
+			push(fifoReadTime(e.index + 1), Ev::kFifoRead, e.index + 1);
 			break;
 		case Ev::kTruthTick:
 			own_.advanceTo(t);
@@ -553,6 +584,16 @@ private:
 	std::unique_ptr<AisTalker> ais_;
 	std::unique_ptr<ImuSim> imu_;
 	std::vector<uint8_t> fifo_;
+	// Read k of the IMU FIFO: on its timer tick, late by the jitter.
+	uint64_t fifoReadTime(uint64_t k)
+	{
+		// Never later than the next tick: reads stay in order.
+		const double jitter_ms = std::min(s_.imu.fifo_read_jitter_ms, 0.9 * s_.imu.fifo_read_interval_ms);
+		const double late_s = jitter_ms / 1000.0 * fifo_rng_.uniform();
+		return monoTime(s_.imu.fifo_read_interval_ms / 1000.0 * (double)k + late_s);
+	}
+
+	Rng fifo_rng_{s_.seed, 0x4649464f /* "FIFO" */};
 	uint16_t imu_ch_ = 0, truth_ship_ = 0, truth_gnss_ = 0, truth_heading_ = 0;
 	std::vector<Cam> cams_;
 	JpegEncoder jpeg_;

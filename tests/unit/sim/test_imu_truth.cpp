@@ -7,6 +7,7 @@
 #include <bb/core/frames.h>
 #include <bb/core/geodesy.h>
 #include <bb/icm42688.h>
+#include <bb/imu_timestamper.h>
 #include <bb/sim/truth.h>
 
 #include <Eigen/Dense>
@@ -215,4 +216,44 @@ TEST(ImuTruth, RawSet1DataIntegratesBackWithinItsNoise)
 	EXPECT_LT(e.pos_m, 3.0);
 	std::printf("set-1 raw integration after 60 s: attitude %.5f deg, velocity %.4f m/s, position %.3f m\n",
 		    e.att_deg, e.vel_m_s, e.pos_m);
+}
+
+// The recorded bursts through the driver's own timestamper (what replay and
+// the live box run) give each sample the time the simulator took it at.
+TEST(ImuTruth, ReplayedTimestampsMatchTheSampleTimes)
+{
+	bb::sim::Scenario s = imuScenario(bb::sim::ImuNoise::kSet1);
+	s.imu.chip_clock_ppm = 40;
+	const auto rec = simtest::readRecording(simtest::simulate(s, "stamps.mcap", 120));
+	const auto truth = truthOf(rec);
+	const bb_imu_chip *chip = bb_imu_chip_find("icm42688p");
+	ASSERT_NE(chip, nullptr);
+	bb_imu_config cfg{};
+	cfg.odr_hz = s.imu.odr_hz;
+	cfg.accel_range_g = s.imu.accel_range_g;
+	cfg.gyro_range_dps = s.imu.gyro_range_dps;
+	bb_imu_timestamper ts;
+	ASSERT_EQ(bb_imu_timestamper_init(&ts, chip, &cfg, 0, 0), 0);
+	std::vector<uint64_t> t;
+	std::vector<bb_imu_sample> buf(BB_IMU_MAX_BURST_SAMPLES);
+	for (const bb::mcap::Message &m : rec.by_topic.at("/imu/imu0/fifo")) {
+		const int n = bb_imu_timestamper_feed(&ts, m.data.data(), m.data.size(), m.log_time_ns, 0, buf.data(),
+						      buf.size());
+		ASSERT_GE(n, 0);
+		for (int i = 0; i < n; i++)
+			t.push_back(buf[i].hdr.t_meas_ns);
+	}
+	ASSERT_EQ(t.size(), truth.size());
+	double max_late_us = 0, max_all_us = 0;
+	for (size_t i = 0; i < t.size(); i++) {
+		const double e_us = ((double)t[i] - (double)truth[i].t_mono_ns) / 1000.0;
+		max_all_us = std::max(max_all_us, std::fabs(e_us));
+		if (truth[i].t_mono_ns - truth[0].t_mono_ns > 30000000000ULL)
+			max_late_us = std::max(max_late_us, std::fabs(e_us));
+	}
+	std::printf("replayed IMU timestamps: max error %.1f us (all), %.1f us after 30 s; chip clock %.1f ppm "
+		    "estimated (40 true)\n",
+		    max_all_us, max_late_us, bb_imu_clock_ppm(&ts.clock));
+	EXPECT_LT(max_late_us, 100.0);
+	EXPECT_NEAR(bb_imu_clock_ppm(&ts.clock), 40.0, 5.0);
 }

@@ -84,6 +84,7 @@ struct bb_gnss_fix {
 	float hacc_m;            /* horizontal 1-sigma (from GST); NAN if none */
 	float vacc_m;            /* vertical 1-sigma (from GST); NAN if none */
 	float hdop;              /* NAN if none */
+	float mag_variation_rad; /* magnetic variation from RMC, east positive; NAN if none */
 	uint8_t fix_quality;     /* enum bb_gnss_quality */
 	uint8_t nsats;           /* satellites used; 0 if unknown */
 	uint8_t reserved[2];

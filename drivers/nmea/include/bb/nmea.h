@@ -333,7 +333,7 @@ int bb_nmea_format_json(const struct bb_nmea_sentence *s, const struct bb_nmea_m
  *   GGA  lat/lon, alt_msl_m, geoid_sep_m, hdop, nsats, fix_quality
  *   GNS  lat/lon, alt_msl_m, geoid_sep_m, hdop, nsats, fix_quality if still NO_FIX
  *   RMC  lat/lon, t_utc_ns (date + time), sog/cog, vel_ned north/east,
- *        fix_quality if still NO_FIX
+ *        mag_variation_rad, fix_quality if still NO_FIX
  *   VTG  sog/cog, vel_ned north/east
  *   GST  hacc_m = sqrt(lat_sd^2 + lon_sd^2), vacc_m = alt_sd
  * A void message changes nothing. BB_SAMPLE_VALID is set once a valid

@@ -42,6 +42,7 @@ struct SerialPortConfig {
 	int stop_bits{};
 	InputRole role{};
 	int latency_ms{};    // subtracted from the receive time of each sentence
+	double heading_sigma_deg{}; // noise of the heading this port carries; 0: fusion.heading.sigma_deg
 	int max_sentence_length{};
 	bool require_checksum{};
 };
@@ -66,6 +67,7 @@ struct ImuConfig {
 	int accel_range_g{};
 	int gyro_range_dps{};
 	int drdy_gpio_line{}; // -1: no data-ready interrupt, poll the FIFO
+	int failed_after_ms{}; // bus errors for this long: the IMU is reported FAILED
 };
 
 // The three-colour LED calibration target; -1 means not fitted.
@@ -94,6 +96,7 @@ struct CameraSensorConfig {
 	int height_px{};
 	double fps_hz{};
 	PixelFormat pixel_format{};
+	FrameRecording record_format{};
 	int record_jpeg_quality{};
 };
 
@@ -203,6 +206,57 @@ struct OutputsConfig {
 	RecordingOutput recording;
 };
 
+// The INS/GNSS/heading filter (service/fusion, docs/FUSION.md).
+struct FusionImuNoise {
+	FusionImuNoise();
+	double accel_white_m_s2_rthz{};
+	double gyro_white_rad_s_rthz{};
+	double accel_bias_rw_m_s2_rts{};
+	double gyro_bias_rw_rad_s_rts{};
+	double accel_bias_sigma_m_s2{};
+	double gyro_bias_sigma_rad_s{};
+	int timeout_ms{};
+};
+
+struct FusionGnss {
+	FusionGnss();
+	double uere_m{};
+	double velocity_sigma_m_s{};
+	double error_sigma_m{};
+	double error_vertical_sigma_m{};
+	double error_correlation_s{};
+	double gate_sigma{};
+	double timeout_s{};
+	double reset_after_s{};
+	double freeze_s{};
+	bool accept_dead_reckoning{};
+};
+
+struct DeviationEntry {
+	DeviationEntry();
+	double heading_deg{};
+	double deviation_deg{};
+};
+
+struct FusionHeading {
+	FusionHeading();
+	double sigma_deg{};
+	double gate_sigma{};
+	double timeout_s{};
+	double freeze_s{};
+	double magnetic_variation_deg{};
+	std::vector<DeviationEntry> deviation_table;
+};
+
+struct FusionConfig {
+	FusionConfig();
+	int delay_horizon_ms{};
+	double imu_less_tilt_sigma_deg{};
+	FusionImuNoise imu;
+	FusionGnss gnss;
+	FusionHeading heading;
+};
+
 // A charted aid to navigation (buoy, beacon) drawn by the overlays.
 struct ChartedAid {
 	ChartedAid();
@@ -219,6 +273,7 @@ struct Config {
 	int version{};
 	SensorsConfig sensors;
 	InstallationConfig installation;
+	FusionConfig fusion;
 	OverlaysConfig overlays;
 	OutputsConfig outputs;
 	std::vector<ChartedAid> charted_aids;

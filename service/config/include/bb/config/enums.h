@@ -55,6 +55,12 @@ enum class PixelFormat { kYuyv, kNv12, kMjpeg };
 BB_CONFIG_ENUM_TRAITS(PixelFormat, {PixelFormat::kYuyv, "yuyv"}, {PixelFormat::kNv12, "nv12"},
 		      {PixelFormat::kMjpeg, "mjpeg"});
 
+// What `record` stores of each camera frame: JPEG (captured MJPEG as it came,
+// YUV compressed at record_jpeg_quality), the raw pixels, or nothing.
+enum class FrameRecording { kJpeg, kRaw, kOff };
+BB_CONFIG_ENUM_TRAITS(FrameRecording, {FrameRecording::kJpeg, "jpeg"}, {FrameRecording::kRaw, "raw"},
+		      {FrameRecording::kOff, "off"});
+
 enum class Palette { kDay, kDusk, kNight };
 BB_CONFIG_ENUM_TRAITS(Palette, {Palette::kDay, "day"}, {Palette::kDusk, "dusk"}, {Palette::kNight, "night"});
 

@@ -114,6 +114,7 @@ struct ImuSpec {
 	int accel_range_g = 2;
 	int gyro_range_dps = 250;
 	double fifo_read_interval_ms = 20; // the driver's burst-read period
+	double fifo_read_jitter_ms = 6;    // each read late by up to this (a dithered timer)
 	double chip_clock_ppm = 40;        // the chip's ODR clock error
 	std::array<double, 3> p_s_si_m{};
 	std::array<double, 9> R_s_imu{1, 0, 0, 0, 1, 0, 0, 0, 1};

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+// Keys of `fusion`: the filter's noise model, gates, time-outs and timing.
+// Defaults are for the ICM-42688-P (datasheet noise densities) and a
+// single-frequency GNSS receiver; PX4's EKF2 defaults for the gates.
+#include "bind.h"
+
+namespace bb::cfg {
+
+void bindFusionImuNoise(Binder &b, FusionImuNoise &c)
+{
+	b.key("accel_white_m_s2_rthz", c.accel_white_m_s2_rthz).def(6.9e-4).range(1e-7, 1).unit("m/s^2/rtHz")
+		.doc("Accelerometer white noise as a root-PSD (ICM-42688-P: 70 ug/rtHz = 6.9e-4).");
+	b.key("gyro_white_rad_s_rthz", c.gyro_white_rad_s_rthz).def(4.9e-5).range(1e-8, 0.1).unit("rad/s/rtHz")
+		.doc("Gyro white noise as a root-PSD (ICM-42688-P: 0.0028 deg/s/rtHz = 4.9e-5).");
+	b.key("accel_bias_rw_m_s2_rts", c.accel_bias_rw_m_s2_rts).def(1e-4).range(0, 1).unit("m/s^2/rts")
+		.doc("Accelerometer bias random walk (root-PSD of the bias rate).");
+	b.key("gyro_bias_rw_rad_s_rts", c.gyro_bias_rw_rad_s_rts).def(1e-5).range(0, 0.1).unit("rad/s/rts")
+		.doc("Gyro bias random walk (root-PSD of the bias rate).");
+	b.key("accel_bias_sigma_m_s2", c.accel_bias_sigma_m_s2).def(0.05).range(0, 10).unit("m/s^2")
+		.doc("1-sigma of the accelerometer turn-on bias (initial uncertainty).");
+	b.key("gyro_bias_sigma_rad_s", c.gyro_bias_sigma_rad_s).def(0.005).range(0, 1).unit("rad/s")
+		.doc("1-sigma of the gyro turn-on bias (initial uncertainty).");
+	b.key("timeout_ms", c.timeout_ms).def(500).range(20, 10000).unit("ms")
+		.doc("No IMU sample for this long: the IMU is lost, the box falls back to GNSS and heading only and "
+		     "aligns again when samples return.");
+}
+
+void bindFusionGnss(Binder &b, FusionGnss &c)
+{
+	b.key("uere_m", c.uere_m).def(3.0).range(0.01, 100).unit("m")
+		.doc("User equivalent range error: horizontal 1-sigma = HDOP * uere_m when the receiver sends no GST.");
+	b.key("velocity_sigma_m_s", c.velocity_sigma_m_s).def(0.1).range(0.001, 10).unit("m/s")
+		.doc("1-sigma of the velocity over ground (north, east) from RMC/VTG.");
+	b.key("error_sigma_m", c.error_sigma_m).def(2.0).range(0, 100).unit("m")
+		.doc("1-sigma of the slowly varying part of the receiver's position error, modelled as a state; the "
+		     "rest of the reported sigma is taken as white noise. Per horizontal axis.");
+	b.key("error_vertical_sigma_m", c.error_vertical_sigma_m).def(3.0).range(0, 200).unit("m")
+		.doc("The same for the vertical error.");
+	b.key("error_correlation_s", c.error_correlation_s).def(60).range(1, 3600).unit("s")
+		.doc("Correlation time of that error (first-order Gauss-Markov).");
+	b.key("gate_sigma", c.gate_sigma).def(5.0).range(1, 100)
+		.doc("Innovation gate: a fix further than this many standard deviations from the prediction is "
+		     "rejected and counted (PX4 EKF2_GPS_P_GATE: 5).");
+	b.key("timeout_s", c.timeout_s).def(3.0).range(0.2, 600).unit("s").doc("No fix fused for this long: NO GNSS.");
+	b.key("reset_after_s", c.reset_after_s).def(10.0).range(1, 600).unit("s")
+		.doc("Fixes rejected for this long: the receiver is believed and the position reset to it.");
+	b.key("freeze_s", c.freeze_s).def(3.0).range(0.5, 600).unit("s")
+		.doc("The same position repeated this long while moving: GNSS FROZEN, the fixes are rejected.");
+	b.key("accept_dead_reckoning", c.accept_dead_reckoning).def(false)
+		.doc("Fuse fixes of quality 6 (dead reckoning) and 7 (manual).");
+}
+
+void bindDeviationEntry(Binder &b, DeviationEntry &c)
+{
+	b.key("heading_deg", c.heading_deg).required().range(0, 360).unit("deg").doc("Compass (sensor) heading.");
+	b.key("deviation_deg", c.deviation_deg).required().range(-90, 90).unit("deg")
+		.doc("Deviation at that heading, east positive (true = sensor + deviation + variation).");
+}
+
+void bindFusionHeading(Binder &b, FusionHeading &c)
+{
+	b.key("sigma_deg", c.sigma_deg).def(0.5).range(0.001, 30).unit("deg")
+		.doc("1-sigma of a heading reading, for ports without their own heading_sigma_deg.");
+	b.key("gate_sigma", c.gate_sigma).def(3.0).range(1, 100)
+		.doc("Innovation gate in standard deviations (PX4 EKF2_HDG_GATE: 2.6).");
+	b.key("timeout_s", c.timeout_s).def(2.0).range(0.2, 600).unit("s")
+		.doc("No heading fused for this long: HEADING LOST.");
+	b.key("freeze_s", c.freeze_s).def(2.0).range(0.2, 600).unit("s")
+		.doc("The same reading repeated this long while the gyros say the ship turned: HEADING FROZEN.");
+	b.key("magnetic_variation_deg", c.magnetic_variation_deg).def(0).range(-180, 180).unit("deg")
+		.doc("Variation for magnetic headings (HDG, HDM) when neither their sentence nor the GNSS receiver's "
+		     "RMC carries one; east positive.");
+	b.list("deviation_table", c.deviation_table, bindDeviationEntry).maxItems(360)
+		.doc("Magnetic compass deviation card, interpolated linearly; used when HDG carries no deviation.");
+}
+
+void bindFusion(Binder &b, FusionConfig &c)
+{
+	b.key("delay_horizon_ms", c.delay_horizon_ms).def(400).range(0, 5000).unit("ms")
+		.doc("The filter runs this far behind the newest IMU sample so that late measurements are fused at "
+		     "their time of validity; larger than the largest sensor latency plus a GNSS epoch.");
+	b.key("imu_less_tilt_sigma_deg", c.imu_less_tilt_sigma_deg).def(2.0).range(0, 45).unit("deg")
+		.doc("Roll/pitch 1-sigma reported without an IMU (roll and pitch are then taken as zero).");
+	b.section("imu", c.imu, bindFusionImuNoise).doc("IMU noise model.");
+	b.section("gnss", c.gnss, bindFusionGnss).doc("GNSS measurements.");
+	b.section("heading", c.heading, bindFusionHeading).doc("Heading measurements.");
+}
+
+} // namespace bb::cfg

@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: MIT
+// The INS/GNSS/heading filter: samples in, the camera's pose at any frame time
+// out. It never reads a clock: time comes with the samples (t_meas_ns,
+// CLOCK_MONOTONIC), so a replay runs it the same way every time, as fast as
+// the CPU allows.
+//
+// Timing (delayed-state fusion, as PX4's EKF2): the filter state runs a fixed
+// horizon (delay_horizon_s) behind the newest IMU sample. Measurements wait
+// in a queue ordered by their time of validity and are fused when the
+// filter reaches that time, so a GNSS fix that arrives 200 ms late is fused
+// at the time it was true, not at its arrival. poseAt(t) predicts from the
+// filter's state through the buffered IMU samples to t.
+//
+// Without an IMU (or when it fails) the box still knows where it is and
+// where it points in azimuth: position and velocity from GNSS, heading from
+// the heading sensor, roll and pitch zero with a large sigma, and the
+// status says so.
+#pragma once
+
+#include <bb/fusion/error_state.h>
+#include <bb/fusion/fusion_params.h>
+#include <bb/fusion/nav_state.h>
+#include <bb/sample.h>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <string>
+
+namespace bb::fusion {
+
+enum class FusionMode { kInitialising, kAligned, kDegraded, kFailed };
+
+// Why the filter is not simply ALIGNED (bits of FusionStatus::reasons).
+enum FusionReason : uint32_t {
+	kReasonNoImu = 1u << 0,          // no IMU configured or IMU lost: no roll/pitch
+	kReasonNoGnss = 1u << 1,         // no usable fix within gnss_timeout_s
+	kReasonGnssRejected = 1u << 2,   // fixes arrive but fail the innovation gate
+	kReasonGnssFrozen = 1u << 3,     // identical fixes while moving
+	kReasonNoHeading = 1u << 4,      // no heading within heading_timeout_s
+	kReasonHeadingRejected = 1u << 5,
+	kReasonHeadingFrozen = 1u << 6,
+	kReasonImuGap = 1u << 7,         // a gap in the IMU samples in the last second
+	kReasonAligning = 1u << 8,       // waiting for IMU levelling, a fix and a heading
+};
+
+std::string reasonsText(uint32_t reasons); // "NO GNSS, HEADING FROZEN"
+const char *modeName(FusionMode m);        // "INITIALISING", ...
+
+struct SensorCounters {
+	uint64_t received = 0, fused = 0, rejected = 0, late = 0, invalid = 0, frozen = 0;
+};
+
+struct FusionStatus {
+	FusionMode mode = FusionMode::kInitialising;
+	uint32_t reasons = kReasonAligning;
+	SensorCounters imu, gnss, heading;
+	uint64_t imu_gaps = 0, gnss_resets = 0;
+};
+
+// Ship and camera pose at one time, with 1-sigma uncertainties.
+struct PoseEstimate {
+	bool valid = false;               // false before the first alignment
+	uint64_t t_ns = 0;
+	uint64_t extrapolated_ns = 0;     // beyond the newest IMU sample (0 if within)
+	FusionMode mode = FusionMode::kInitialising;
+	uint32_t reasons = 0;
+	bool has_tilt = false;            // roll/pitch measured (false without an IMU)
+
+	Eigen::Matrix3d R_e_s = Eigen::Matrix3d::Identity(); // ship axes -> ECEF
+	Eigen::Vector3d p_e_es_m = Eigen::Vector3d::Zero();  // ship frame origin
+	Eigen::Vector3d v_e_es_m_s = Eigen::Vector3d::Zero();
+	Eigen::Matrix3d R_e_c = Eigen::Matrix3d::Identity(); // camera axes -> ECEF
+	Eigen::Vector3d p_e_ec_m = Eigen::Vector3d::Zero();
+	double roll_deg = 0, pitch_deg = 0, heading_deg = 0; // ZYX of the FRD ship body in NED
+	Eigen::Vector3d sigma_att_ned_deg = Eigen::Vector3d::Zero(); // rotation error about N, E, D
+	Eigen::Vector3d sigma_pos_ned_m = Eigen::Vector3d::Zero();
+	Eigen::Matrix3d P_att_e = Eigen::Matrix3d::Zero();   // attitude error covariance, ECEF, rad^2
+	Eigen::Matrix3d P_pos_e = Eigen::Matrix3d::Zero();   // IMU position covariance, ECEF, m^2
+	double sigma_att_max_deg() const { return sigma_att_ned_deg.maxCoeff(); }
+};
+
+class Fusion
+{
+public:
+	explicit Fusion(const FusionParams &p);
+
+	void addImu(const bb_imu_sample &s);
+	void addGnss(const bb_gnss_fix &f);
+	void addHeading(const bb_heading &h);
+	// Let time pass without an IMU sample (IMU-less boxes, timeouts): the
+	// caller's notion of "now" from any sample it received.
+	void advanceTo(uint64_t t_ns);
+
+	PoseEstimate poseAt(uint64_t t_ns) const;
+	const FusionStatus &status() const { return status_; }
+	const FusionParams &params() const { return p_; }
+
+	// The filter's own state at its (delayed) time, for tests and reports.
+	const NavState &state() const { return x_; }
+	const Covariance &covariance() const { return kf_.P; }
+	bool aligned() const { return aligned_; }
+
+private:
+	struct Pending {
+		enum Kind { kGnss, kHeading } kind;
+		bb_gnss_fix gnss;
+		bb_heading heading;
+	};
+
+	void processImu(const bb_imu_sample &s);
+	void fuseDue(uint64_t t_ns);
+	void fuseGnss(const bb_gnss_fix &f);
+	void fuseHeading(const bb_heading &h);
+	bool tryAlign(const bb_imu_sample &s);
+	void resetToGnss(const bb_gnss_fix &f);
+	void updateStatus(uint64_t t_ns);
+	void imuLessGnss(const bb_gnss_fix &f);
+	void imuLessHeading(const bb_heading &h);
+	double headingSigma(const bb_heading &h) const;
+	bool trueHeading(const bb_heading &h, double *psi_rad) const;
+	PoseEstimate imuLessPose(uint64_t t_ns) const;
+	PoseEstimate fromState(const NavState &s, const Covariance &P, uint64_t t_ns) const;
+
+	FusionParams p_;
+	Eigen::Matrix3d R_i_s_;  // ship axes into chip axes
+	Eigen::Vector3d l_i_sa_; // antenna lever arm from the IMU, chip axes
+	FusionStatus status_;
+
+	// Filter state at time x_.t_ns (delayed horizon).
+	bool aligned_ = false;
+	NavState x_;
+	ErrorStateFilter kf_;
+	Eigen::Vector3d gnss_err_e_m_ = Eigen::Vector3d::Zero();
+	GravityModel gravity_;
+	Eigen::Vector3d last_accel_ = Eigen::Vector3d::Zero(), last_gyro_ = Eigen::Vector3d::Zero();
+
+	std::deque<bb_imu_sample> imu_queue_;       // newer than x_.t_ns
+	std::multimap<uint64_t, Pending> pending_;  // by time of validity
+	std::deque<NavState> history_;              // filter states, oldest first
+	uint64_t newest_imu_ns_ = 0;
+	uint64_t newest_ns_ = 0;
+
+	// Alignment.
+	Eigen::Vector3d align_accel_sum_ = Eigen::Vector3d::Zero();
+	uint64_t align_first_ns_ = 0;
+	int align_n_ = 0;
+	bool have_fix_ = false, have_heading_ = false;
+	bb_gnss_fix last_fix_{};
+	double gnss_variation_rad_ = NAN; // from the last RMC that had one
+	bb_heading last_heading_{};
+
+	// Integrity bookkeeping.
+	uint64_t last_gnss_fused_ns_ = 0, last_heading_fused_ns_ = 0, last_imu_gap_ns_ = 0;
+	uint64_t gnss_rejected_since_ns_ = 0, heading_rejected_since_ns_ = 0;
+	uint64_t gnss_same_since_ns_ = 0, heading_same_since_ns_ = 0;
+	double gnss_same_lat_ = 0, gnss_same_lon_ = 0, heading_same_rad_ = -1;
+	double heading_at_same_start_rad_ = 0;
+	bool gnss_frozen_ = false, heading_frozen_ = false;
+
+	// IMU-less estimate.
+	bool imu_less_ = false;
+	bool il_have_pos_ = false, il_have_heading_ = false;
+	uint64_t il_pos_t_ns_ = 0, il_heading_t_ns_ = 0;
+	Eigen::Vector3d il_p_e_ea_m_ = Eigen::Vector3d::Zero(), il_v_e_m_s_ = Eigen::Vector3d::Zero();
+	double il_heading_rad_ = 0, il_rot_rad_s_ = 0, il_sigma_pos_m_ = 10, il_sigma_heading_rad_ = 0.1;
+};
+
+} // namespace bb::fusion

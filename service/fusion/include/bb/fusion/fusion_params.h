@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+// Everything the filter needs to know about the installation and its sensors,
+// as plain values. fusionParamsFromConfig() fills it from bridgebox.yaml; tests
+// and the simulator's replay build it directly.
+#pragma once
+
+#include <bb/fusion/error_state.h>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace bb {
+struct Config;
+}
+
+namespace bb::fusion {
+
+struct FusionParams {
+	// Installation (frame s: forward-left-up, from the aft perpendicular at the keel).
+	Eigen::Matrix3d R_s_imu = Eigen::Matrix3d::Identity();
+	Eigen::Vector3d p_s_si_m = Eigen::Vector3d::Zero();   // IMU
+	Eigen::Vector3d p_s_sa_m = Eigen::Vector3d::Zero();   // GNSS antenna
+	Eigen::Matrix3d R_s_c = Eigen::Matrix3d::Identity();  // camera axes into s
+	Eigen::Vector3d p_s_sc_m = Eigen::Vector3d::Zero();   // camera optical centre
+
+	// IMU error model; the initial bias uncertainty (1-sigma).
+	bool imu_enabled = true;
+	ProcessNoise noise;
+	double accel_bias_sigma_m_s2 = 0.05;
+	double gyro_bias_sigma_rad_s = 0.005;
+	double imu_timeout_s = 0.5;        // no sample for this long: IMU lost
+	double imu_gap_s = 0.05;           // a longer interval is counted as a gap
+	double imu_bridge_s = 5.0;         // gaps up to this long are integrated across, longer ones re-align
+	double align_s = 1.0;              // accelerometer levelling window
+
+	// GNSS.
+	double gnss_uere_m = 3.0;          // sigma = HDOP * UERE when there is no GST
+	double gnss_velocity_sigma_m_s = 0.1;
+	double gnss_gate_sigma = 5.0;
+	double gnss_timeout_s = 3.0;
+	double gnss_reset_after_s = 10.0;  // rejected this long: reset position to GNSS
+	double gnss_freeze_s = 3.0;        // identical fixes this long while moving: frozen
+	bool gnss_accept_dead_reckoning = false;
+
+	// Heading.
+	double heading_sigma_rad = 0.0087; // default per source; see heading_sigma_by_source
+	std::map<uint16_t, double> heading_sigma_by_source;
+	double heading_gate_sigma = 3.0;
+	double heading_timeout_s = 2.0;
+	double heading_freeze_s = 2.0;     // identical readings this long while turning: frozen
+	double magnetic_variation_rad = 0; // used when the sentence carries none
+	std::vector<std::pair<double, double>> deviation_table_rad; // (magnetic heading, deviation)
+
+	// Timing.
+	double delay_horizon_s = 0.4;      // the filter runs this far behind the newest IMU sample
+	double imu_less_tilt_sigma_rad = 0.035; // roll/pitch 1-sigma reported without an IMU
+};
+
+FusionParams fusionParamsFromConfig(const Config &c);
+
+// Deviation for a magnetic sensor heading: linear interpolation in a table
+// sorted by heading, periodic over 360 degrees; 0 for an empty table.
+double deviationFromTable(const std::vector<std::pair<double, double>> &table_rad, double heading_rad);
+
+} // namespace bb::fusion

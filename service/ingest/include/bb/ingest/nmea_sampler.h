@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: MIT
+// Raw bytes of one NMEA input (a serial port, a UDP socket or a recorded
+// channel) -> the shared samples the filter and the overlays take: one GNSS
+// fix per receiver epoch, one heading per heading sentence, one AIS report
+// per complete AIS message. Live inputs and replay run this same code.
+//
+// Time: each sentence's receive time is that of its first byte, from the
+// read's receive stamp (the driver's, back-dated to the first byte of the
+// read) plus the line time of the bytes before it at the configured baud
+// rate. t_meas = that minus the port's configured latency.
+//
+// GNSS epochs: a receiver sends several sentences per fix (GGA, RMC, GST,
+// VTG ...). They are merged into one bb_gnss_fix, stamped with the first
+// sentence of the epoch. An epoch ends when a sentence with another UTC time
+// of day arrives, or, once learnt, at the sentence type that ended the
+// previous epoch (gpsd's end-of-cycle detection), so the fix is out as soon
+// as its last sentence is in rather than one epoch later.
+#pragma once
+
+#include <bb/ais.h>
+#include <bb/nmea.h>
+#include <bb/nmea_framer.h>
+#include <bb/sample.h>
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+
+namespace bb::ingest {
+
+struct SampleSink {
+	std::function<void(const bb_gnss_fix &)> gnss;
+	std::function<void(const bb_heading &)> heading;
+	std::function<void(const bb_ais_report &)> ais;
+};
+
+struct NmeaSamplerConfig {
+	uint16_t source = 0;          // index of the input in the configuration
+	int baud_bd = 0;              // 0: unknown (UDP): no line-time correction
+	uint64_t latency_ns = 0;
+	int max_sentence_length = 164;
+	bool require_checksum = false;
+};
+
+class NmeaSampler
+{
+public:
+	explicit NmeaSampler(const NmeaSamplerConfig &c);
+
+	// The bytes of one read received at t_rx_ns (first byte).
+	void feed(const uint8_t *data, size_t len, uint64_t t_rx_ns, const SampleSink &sink);
+	// End of input: emit the open epoch.
+	void flush(const SampleSink &sink);
+
+	const bb_nmea_counters &counters() const { return framer_.counters; }
+	const std::map<std::string, uint64_t> &sentences() const { return by_type_; }
+	const std::map<int, uint64_t> &aisTypes() const { return ais_types_; }
+	uint64_t aisRejected() const { return ais_rejected_; }
+	uint64_t fixes() const { return fixes_; }
+	uint64_t headings() const { return headings_; }
+
+private:
+	void sentence(const bb_nmea_sentence &s, uint64_t t_start_ns, const SampleSink &sink);
+	void gnssMessage(const bb_nmea_message &m, uint64_t t_start_ns, const SampleSink &sink);
+	void emitEpoch(const SampleSink &sink);
+
+	NmeaSamplerConfig cfg_;
+	double byte_ns_ = 0;
+	bb_nmea_framer framer_;
+	bb_ais_assembler ais_;
+	std::map<std::string, uint64_t> by_type_;
+	std::map<int, uint64_t> ais_types_;
+	uint64_t ais_rejected_ = 0, fixes_ = 0, headings_ = 0;
+	uint32_t gnss_seq_ = 0, heading_seq_ = 0, ais_seq_ = 0;
+
+	bool epoch_open_ = false;
+	bb_gnss_fix epoch_{};
+	int64_t epoch_tod_ns_ = -1;            // UTC time of day of the epoch; -1 unknown
+	int last_type_ = -1;                    // type of the last sentence merged
+	int end_type_ = -1;                     // learnt: the type that ends an epoch
+};
+
+// The UTC time of day a GNSS message carries, or -1.
+int64_t nmeaTimeOfDay(const bb_nmea_message &m);
+
+} // namespace bb::ingest

@@ -1,0 +1,278 @@
+// SPDX-License-Identifier: MIT
+// The filter's parts on their own: mechanization against the Earth model,
+// covariance growth against the noise model, the deviation table, magnetic
+// headings, and the NMEA epoch assembly that feeds the filter.
+#include <bb/core/frames.h>
+#include <bb/core/geodesy.h>
+#include <bb/fusion/fusion.h>
+#include <bb/ingest/nmea_sampler.h>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace bb;
+using namespace bb::fusion;
+
+namespace {
+
+constexpr double kLat = -25.4928, kLon = -48.4888;
+
+// A chip at rest on the sea surface, axes north-east-down: it measures the
+// negative of normal gravity and the Earth's rotation.
+NavState atRest(Eigen::Vector3d *f_i, Eigen::Vector3d *w_i)
+{
+	NavState s;
+	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(kLat, kLon);
+	s.R_e_i = R_e_n;
+	s.p_e_ei_m = geodeticToEcef({kLat, kLon, 0.0});
+	*f_i = -normalGravityNed_m_s2(kLat, 0.0);
+	*w_i = R_e_n.transpose() * Eigen::Vector3d(0, 0, kEarthRate_rad_s);
+	return s;
+}
+
+} // namespace
+
+TEST(Mechanization, AtRestStaysPut)
+{
+	Eigen::Vector3d f, w;
+	NavState s = atRest(&f, &w);
+	const NavState s0 = s;
+	GravityModel g;
+	for (int k = 0; k < 200 * 60; k++)
+		mechanize(s, f, w, 0.005, g);
+	// Gravity and Earth rate are consistent with each other and with the
+	// simulator: one minute at rest moves nothing.
+	EXPECT_LT((s.p_e_ei_m - s0.p_e_ei_m).norm(), 0.01);
+	EXPECT_LT(s.v_e_ei_m_s.norm(), 1e-3);
+	EXPECT_LT(rotationAngleBetween(s.R_e_i, s0.R_e_i), 1e-7);
+}
+
+TEST(Mechanization, GravityTwiceWouldFall)
+{
+	// The double-counted centrifugal term of eq. C.21 (spec 4.5): at this
+	// latitude it is 0.03 m/s^2, 54 m of error in a minute. Our model
+	// does not have it (previous test); here is the size we avoided.
+	const Eigen::Vector3d p = geodeticToEcef({kLat, kLon, 0.0});
+	const Eigen::Vector3d O(0, 0, kEarthRate_rad_s);
+	EXPECT_GT(O.cross(O.cross(p)).norm(), 0.02);
+}
+
+TEST(ErrorState, AttitudeVarianceGrowsWithGyroNoise)
+{
+	Eigen::Vector3d f, w;
+	NavState s = atRest(&f, &w);
+	ErrorStateFilter kf;
+	kf.P.setZero();
+	ProcessNoise q;
+	q.gyro_white_rad_s_rthz = 1e-3;
+	GravityModel g;
+	for (int k = 0; k < 1000; k++) {
+		const ImuIncrement inc = mechanize(s, f, w, 0.01, g);
+		kf.predict(s, inc, q);
+	}
+	// Angle random walk: variance = psd^2 * T on each axis (10 s).
+	for (int i = 0; i < 3; i++)
+		EXPECT_NEAR(kf.P(kAtt + i, kAtt + i), 1e-6 * 10, 1e-8);
+	// ... and the tilt errors leak into velocity as g * angle.
+	EXPECT_GT(kf.P(kVel, kVel), 0.0);
+	EXPECT_TRUE(kf.P.isApprox(kf.P.transpose()));
+}
+
+TEST(ErrorState, JosephUpdateKeepsCovariancePositive)
+{
+	ErrorStateFilter kf;
+	kf.P = Covariance::Identity() * 1e-6;
+	kf.P(kPos, kPos) = 1e6; // badly scaled on purpose
+	Eigen::Matrix<double, 1, kStates> H = Eigen::Matrix<double, 1, kStates>::Zero();
+	H(0, kPos) = 1;
+	Eigen::Matrix<double, 1, 1> y, R;
+	y(0) = 0.5;
+	R(0) = 1e-6;
+	StateVector dx;
+	double nis;
+	ASSERT_TRUE(kf.update<1>(y, H, R, 5.0, &dx, &nis));
+	EXPECT_NEAR(dx(kPos), 0.5, 1e-6);
+	const Eigen::SelfAdjointEigenSolver<Covariance> es(kf.P);
+	EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
+	// And the gate: a 6-sigma innovation is rejected, P untouched.
+	const Covariance before = kf.P;
+	y(0) = 6 * std::sqrt(kf.P(kPos, kPos) + R(0));
+	EXPECT_FALSE(kf.update<1>(y, H, R, 5.0, &dx, &nis));
+	EXPECT_EQ(kf.P, before);
+}
+
+TEST(Deviation, TableInterpolatesAndWraps)
+{
+	const std::vector<std::pair<double, double>> t = {
+		{deg2rad(0), deg2rad(2)}, {deg2rad(90), deg2rad(-2)}, {deg2rad(270), deg2rad(4)}};
+	EXPECT_NEAR(rad2deg(deviationFromTable(t, deg2rad(45))), 0.0, 1e-9);
+	EXPECT_NEAR(rad2deg(deviationFromTable(t, deg2rad(180))), 1.0, 1e-9);
+	EXPECT_NEAR(rad2deg(deviationFromTable(t, deg2rad(315))), 3.0, 1e-9); // between 270 and 360 (= 0)
+	EXPECT_NEAR(rad2deg(deviationFromTable({}, 1.0)), 0.0, 1e-12);
+}
+
+namespace {
+
+bb_gnss_fix fixAt(uint64_t t_ns)
+{
+	bb_gnss_fix f{};
+	f.hdr.t_meas_ns = f.hdr.t_rx_ns = t_ns;
+	f.hdr.flags = BB_SAMPLE_VALID;
+	f.lat_deg = kLat;
+	f.lon_deg = kLon;
+	f.alt_msl_m = 10;
+	f.geoid_sep_m = 0;
+	f.vel_ned_m_s[0] = f.vel_ned_m_s[1] = f.vel_ned_m_s[2] = NAN;
+	f.hacc_m = f.vacc_m = NAN;
+	f.mag_variation_rad = NAN;
+	f.hdop = 1.0;
+	f.fix_quality = BB_GNSS_FIX;
+	return f;
+}
+
+} // namespace
+
+TEST(ImuLess, MagneticHeadingBecomesTrue)
+{
+	FusionParams p;
+	p.imu_enabled = false;
+	p.magnetic_variation_rad = deg2rad(-20); // used only without one in the sentence
+	p.deviation_table_rad = {{0.0, deg2rad(1.5)}};
+	Fusion f(p);
+	f.addGnss(fixAt(1000000000ULL));
+	bb_heading h{};
+	h.hdr.t_meas_ns = 1000000000ULL;
+	h.hdr.flags = BB_SAMPLE_VALID;
+	h.heading_rad = (float)deg2rad(100);
+	h.deviation_rad = NAN;
+	h.variation_rad = (float)deg2rad(-18); // from the HDG sentence
+	h.rot_rad_s = NAN;
+	h.reference = BB_HEADING_MAGNETIC;
+	f.addHeading(h);
+	const PoseEstimate e = f.poseAt(1000000000ULL);
+	ASSERT_TRUE(e.valid);
+	EXPECT_FALSE(e.has_tilt);
+	EXPECT_NEAR(e.heading_deg, 100 + 1.5 - 18, 1e-4);
+	EXPECT_EQ(f.status().mode, FusionMode::kDegraded);
+	EXPECT_TRUE(f.status().reasons & kReasonNoImu);
+	// Two seconds without a heading: HEADING LOST and no longer usable.
+	f.advanceTo(1000000000ULL + 3000000000ULL);
+	EXPECT_TRUE(f.status().reasons & kReasonNoHeading);
+	EXPECT_EQ(f.status().mode, FusionMode::kFailed);
+}
+
+TEST(ImuLess, MagneticHeadingTakesTheVariationOfRmcWhenItHasNone)
+{
+	FusionParams p;
+	p.imu_enabled = false;
+	p.magnetic_variation_rad = deg2rad(-20);
+	Fusion f(p);
+	bb_gnss_fix x = fixAt(1000000000ULL);
+	x.mag_variation_rad = (float)deg2rad(-21.5); // RMC's
+	f.addGnss(x);
+	bb_heading h{};
+	h.hdr.t_meas_ns = 1000000000ULL;
+	h.hdr.flags = BB_SAMPLE_VALID;
+	h.heading_rad = (float)deg2rad(100); // HDM: magnetic, no deviation, no variation
+	h.deviation_rad = h.variation_rad = h.rot_rad_s = NAN;
+	h.reference = BB_HEADING_MAGNETIC;
+	f.addHeading(h);
+	EXPECT_NEAR(f.poseAt(1000000000ULL).heading_deg, 100 - 21.5, 1e-4);
+}
+
+TEST(ImuLess, RejectsVoidAndDeadReckoningFixes)
+{
+	FusionParams p;
+	p.imu_enabled = false;
+	Fusion f(p);
+	bb_gnss_fix x = fixAt(1000000000ULL);
+	x.fix_quality = BB_GNSS_DEAD_RECKONING;
+	f.addGnss(x);
+	x.fix_quality = BB_GNSS_NO_FIX;
+	f.addGnss(x);
+	x.fix_quality = BB_GNSS_FIX;
+	x.hdr.flags = 0;
+	f.addGnss(x);
+	EXPECT_EQ(f.status().gnss.invalid, 3u);
+	EXPECT_FALSE(f.poseAt(1000000000ULL).valid);
+}
+
+namespace {
+
+struct Captured {
+	std::vector<bb_gnss_fix> fixes;
+	std::vector<bb_heading> headings;
+	ingest::SampleSink sink()
+	{
+		ingest::SampleSink s;
+		s.gnss = [this](const bb_gnss_fix &f) { fixes.push_back(f); };
+		s.heading = [this](const bb_heading &h) { headings.push_back(h); };
+		return s;
+	}
+};
+
+std::string withChecksum(const std::string &body)
+{
+	unsigned char c = 0;
+	for (char ch : body)
+		c ^= (unsigned char)ch;
+	char buf[8];
+	std::snprintf(buf, sizeof buf, "*%02X\r\n", c);
+	return "$" + body + buf;
+}
+
+} // namespace
+
+TEST(NmeaSampler, OneFixPerEpochStampedAtItsFirstByte)
+{
+	ingest::NmeaSamplerConfig c;
+	c.baud_bd = 38400;
+	c.latency_ns = 110000000ULL;
+	ingest::NmeaSampler s(c);
+	Captured cap;
+	const auto sink = cap.sink();
+	auto epoch = [&](const char *hhmmss, uint64_t t_ns) {
+		const std::string text =
+			withChecksum(std::string("GPGGA,") + hhmmss + ",2529.568,S,04829.326,W,1,08,0.9,10.0,M,0.0,M,,") +
+			withChecksum(std::string("GPRMC,") + hhmmss + ",A,2529.568,S,04829.326,W,12.0,90.0,150921,,,A") +
+			withChecksum(std::string("GPGST,") + hhmmss + ",1.0,1.0,1.0,0.0,0.7,0.7,2.0");
+		s.feed((const uint8_t *)text.data(), text.size(), t_ns, sink);
+	};
+	epoch("140000.00", 5000000000ULL);
+	EXPECT_EQ(cap.fixes.size(), 0u); // the end of an epoch is not known yet
+	// The next epoch's GGA closes the first (another time of day) and
+	// teaches that GST ends an epoch: the second is out at its own GST.
+	epoch("140000.20", 5200000000ULL);
+	ASSERT_EQ(cap.fixes.size(), 2u);
+	epoch("140000.40", 5400000000ULL);
+	ASSERT_EQ(cap.fixes.size(), 3u);
+	const bb_gnss_fix &f = cap.fixes[1];
+	EXPECT_EQ(f.hdr.t_rx_ns, 5200000000ULL); // the read's first byte is the GGA's
+	EXPECT_EQ(f.hdr.t_meas_ns, 5200000000ULL - 110000000ULL);
+	EXPECT_NEAR(f.lat_deg, -(25 + 29.568 / 60), 1e-9);
+	EXPECT_NEAR(f.hacc_m, std::sqrt(2.0) * 0.7, 1e-6);
+	EXPECT_NEAR(f.vel_ned_m_s[1], 12.0 * 1852 / 3600, 1e-3); // 12 kn due east
+	EXPECT_EQ(f.fix_quality, BB_GNSS_FIX);
+	EXPECT_EQ(cap.fixes[2].hdr.seq, 2u);
+}
+
+TEST(NmeaSampler, SentenceTimeIsItsFirstByteAtTheLineRate)
+{
+	ingest::NmeaSamplerConfig c;
+	c.baud_bd = 4800;
+	c.latency_ns = 0;
+	ingest::NmeaSampler s(c);
+	Captured cap;
+	const std::string a = withChecksum("HEHDT,90.0,T"), b = withChecksum("HEHDT,91.0,T");
+	const std::string both = a + b;
+	s.feed((const uint8_t *)both.data(), both.size(), 1000000000ULL, cap.sink());
+	ASSERT_EQ(cap.headings.size(), 2u);
+	EXPECT_EQ(cap.headings[0].hdr.t_rx_ns, 1000000000ULL);
+	// The second sentence started a.size() characters later, 10 bits each.
+	EXPECT_NEAR((double)cap.headings[1].hdr.t_rx_ns - 1e9, a.size() * 10.0 / 4800 * 1e9, 1e3);
+}
