@@ -36,7 +36,8 @@ test-host: build
 	$(CTEST) --test-dir build
 
 build/asan/build.ninja:
-	$(CMAKE) -S . -B build/asan $(GEN) -DCMAKE_BUILD_TYPE=Debug -DBB_SANITIZE=ON
+	$(CMAKE) -S . -B build/asan $(GEN) -DCMAKE_BUILD_TYPE=Debug -DBB_SANITIZE=ON \
+		"-DCMAKE_C_FLAGS_DEBUG=-g -O1" "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1"
 
 test-asan: deps build/asan/build.ninja
 	$(CMAKE) --build build/asan -j$(JOBS)

@@ -13,6 +13,11 @@ function(bb_add_gtest name)
     BB_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     BB_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  # Builds where code runs 10-50x slower (sanitizers, QEMU): long
+  # statistical tests run a smaller sample there (the host build runs all).
+  if(BB_SANITIZE OR CMAKE_CROSSCOMPILING)
+    target_compile_definitions(${name} PRIVATE BB_TEST_SLOW_BUILD=1)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
     LABELS "unit;${T_LABELS}")

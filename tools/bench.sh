@@ -64,3 +64,20 @@ if [ -x "$build/tests/camera_encode_cost" ]; then
 	echo
 	"$build/tests/camera_encode_cost"
 fi
+
+if [ -x "$build/bin/bench_overlay" ]; then
+	"$build/bin/bench_overlay" > "$out/overlay.txt"
+	v() { awk -v k="$1" '$1 == k { print $2 }' "$out/overlay.txt"; }
+	echo
+	echo "AR overlay per frame, offscreen on $(awk '$1 == "renderer" { $1 = ""; print }' "$out/overlay.txt"), 12 targets, grid, rings, track, tape, panel"
+	printf '%-12s %6s %9s %10s %9s %10s %9s %7s %14s %7s\n' "" "MSAA" "compose" "upload" "render" "readback" "total" "fps" "peer OpenCV" "ratio"
+	for h in 720 1080; do
+		for m in 4 0; do
+			s="${h}_msaa$m"
+			printf '%-12s %6s %7sms %8sms %7sms %8sms %7sms %7s %12sms %6.1fx\n' "${h}p" "$m" "$(v compose_ms_$s)" "$(v upload_yuyv_ms_$s)" \
+				"$(v render_ms_$s)" "$(v readback_ms_$s)" "$(v total_ms_$s)" "$(v fps_$s)" "$(v peer_opencv_ms_$s)" \
+				"$(echo "$(v total_ms_$s) $(v peer_opencv_ms_$s)" | awk '{ print $1 / $2 }')"
+		done
+	done
+	echo "(ratio: ours / OpenCV's; the peer has no MSAA, no proper alpha over lines and a stroke font)"
+fi

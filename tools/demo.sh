@@ -1,9 +1,11 @@
 #!/bin/sh
 # SPDX-License-Identifier: MIT
-# The main job on bundled data, no hardware. Until the end-to-end pipeline
-# exists: simulate the bundled sample voyage into a recording (exactly as the
-# drivers would record it, plus ground truth), show what it holds, run it
-# through replay, and draw a contact sheet and a few stills of its frames.
+# The main job on bundled data, no hardware: simulate the bundled sample
+# voyage into a recording (exactly as the drivers would record it, plus
+# ground truth), then run that recording through the whole pipeline (input
+# decoding, fusion, targets, overlay, render) and write what the monitor
+# would have shown: a video, stills and a summary; and the filter's errors
+# against the truth.
 set -eu
 top=$(cd "$(dirname "$0")/.." && pwd)
 bb="$top/build/bin/bridgebox"
@@ -20,12 +22,17 @@ echo
 echo "== bridgebox info"
 "$bb" info "$out/sample-voyage.mcap" | grep -v '^      '
 echo
-echo "== bridgebox replay"
-"$bb" replay "$out/sample-voyage.mcap"
+echo "== the AR overlay of the voyage (bridgebox replay --out)"
+rm -f "$out"/still-*.png
+"$bb" replay "$out/sample-voyage.mcap" --out "$out" --still-every 20
+cat "$out/summary.txt"
 echo
-echo "== pictures"
+echo "== the filter against the simulator's truth (bridgebox replay --report)"
+"$bb" replay "$out/sample-voyage.mcap" --report "$out/fusion" > /dev/null
+sed -n '/^| quantity/,/^$/p' "$out/fusion/summary.md"
+echo
+echo "== the simulated camera under each condition"
 "$bb" contact-sheet "$scenario" --out "$out/contact-sheet.png" --times 5,60,110
-rm -rf "$out/frames"
-"$bb" frames "$out/sample-voyage.mcap" --out "$out/frames" --every 300
 echo
-echo "demo output in $out: sample-voyage.mcap, contact-sheet.png, frames/"
+echo "demo output in $out: overlay.mp4, still-*.png, summary.txt, fusion/ (plots, summary.md),"
+echo "contact-sheet.png, sample-voyage.mcap"

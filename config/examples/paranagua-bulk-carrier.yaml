@@ -96,7 +96,7 @@ overlays:
   heading_tape: true
   state_panel: true
   palette: day
-  attitude_sigma_fade_deg: 0.3
+  attitude_sigma_fade_deg: 1.0
   range_ring_spacing_m: 926     # half a nautical mile in the channel
 
 outputs:

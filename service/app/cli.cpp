@@ -13,6 +13,7 @@ const Command *commands()
 		{"version", "print the version and build", cmdVersion},
 		{"check-config", "validate a configuration file", cmdCheckConfig},
 		{"config-schema", "print the reference of every configuration key", cmdConfigSchema},
+		{"run", "run the box: inputs, fusion, overlay on the display", cmdRun},
 		{"probe", "list the IMU, GPIO chips and cameras this box can see", cmdProbe},
 		{"record", "record the configured sensors' raw data to MCAP", cmdRecord},
 		{"replay", "run a recording through the drivers' parsing code", cmdReplay},

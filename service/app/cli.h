@@ -20,6 +20,7 @@ int cmdCheckConfig(int argc, char **argv);
 int cmdConfigSchema(int argc, char **argv);
 int cmdRecord(int argc, char **argv);
 int cmdProbe(int argc, char **argv);
+int cmdRun(int argc, char **argv);
 int cmdReplay(int argc, char **argv);
 int cmdInfo(int argc, char **argv);
 int cmdSim(int argc, char **argv);

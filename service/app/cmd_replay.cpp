@@ -8,6 +8,7 @@
 #include "channel_decoder.h"
 #include "fusion_report.h"
 #include "fusion_replay.h"
+#include "replay_out.h"
 
 #include <bb/err.h>
 #include <bb/log/channels.h>
@@ -27,7 +28,8 @@ namespace bb::app {
 namespace {
 
 const char kUsage[] =
-	"usage: bridgebox replay [--speed max|recorded] [--rate FACTOR] [--report DIR] FILE.mcap\n\n"
+	"usage: bridgebox replay [--speed max|recorded] [--rate FACTOR] [--report DIR]\n"
+	"                        [--out DIR [--still-every S] [--palette day|dusk|night]] FILE.mcap\n\n"
 	"Run a recording's raw sensor data through the drivers' parsing code and\n"
 	"print what was read, per channel.\n\n"
 	"  --speed max       as fast as possible (default)\n"
@@ -35,7 +37,11 @@ const char kUsage[] =
 	"  --rate FACTOR     recorded pace times FACTOR (implies --speed recorded)\n"
 	"  --report DIR      also run the fusion filter; for a simulated voyage write its\n"
 	"                    errors against the ground truth to DIR (plots, summary.json/.md)\n"
-	"  --settle S        leave the first S seconds out of the 'settled' figures (60)\n";
+	"  --settle S        leave the first S seconds out of the 'settled' figures (60)\n"
+	"  --out DIR         run the whole pipeline (fusion, targets, overlay, render) and write\n"
+	"                    what the monitor would have shown: DIR/overlay.mp4, stills, summary.txt\n"
+	"  --still-every S   a PNG still every S seconds of the voyage (30)\n"
+	"  --palette P       day, dusk or night instead of the recording's\n";
 
 // Sleep until the recording's log time `t_ns` is due on the wall clock.
 void pace(uint64_t t_ns, uint64_t t0_log_ns, uint64_t t0_wall_ns, double rate)
@@ -57,11 +63,15 @@ int cmdReplay(int argc, char **argv)
 		{"rate", required_argument, nullptr, 'r'},
 		{"report", required_argument, nullptr, 'R'},
 		{"settle", required_argument, nullptr, 'S'},
+		{"out", required_argument, nullptr, 'O'},
+		{"still-every", required_argument, nullptr, 'E'},
+		{"palette", required_argument, nullptr, 'P'},
 		{"help", no_argument, nullptr, 'h'},
 		{nullptr, 0, nullptr, 0},
 	};
 	double rate = 0.0; // 0: as fast as possible
 	std::string report_dir;
+	ReplayOutOptions out_opts;
 	double settle_s = 60.0;
 	int c;
 	optind = 1;
@@ -86,6 +96,24 @@ int cmdReplay(int argc, char **argv)
 		case 'R':
 			report_dir = optarg;
 			break;
+		case 'O':
+			out_opts.dir = optarg;
+			break;
+		case 'E':
+			if (!parseSeconds(optarg, &out_opts.still_every_s) || out_opts.still_every_s <= 0) {
+				std::fprintf(stderr, "bridgebox replay: --still-every: '%s' is not a time in seconds\n", optarg);
+				return kExitBadInput;
+			}
+			break;
+		case 'P':
+			out_opts.palette = !std::strcmp(optarg, "day") ? 0 : !std::strcmp(optarg, "dusk") ? 1
+					   : !std::strcmp(optarg, "night")                             ? 2
+												       : -2;
+			if (out_opts.palette == -2) {
+				std::fprintf(stderr, "bridgebox replay: --palette: '%s' is not day, dusk or night\n", optarg);
+				return kExitBadInput;
+			}
+			break;
 		case 'S':
 			if (!parseSeconds(optarg, &settle_s) || settle_s < 0.0) {
 				std::fprintf(stderr, "bridgebox replay: --settle: '%s' is not a time in seconds\n", optarg);
@@ -104,6 +132,15 @@ int cmdReplay(int argc, char **argv)
 	if (ret < 0)
 		return kExitBadInput;
 
+	if (!out_opts.dir.empty()) {
+		// The whole pipeline: a pass of its own over the recording.
+		ret = replayToOutput(reader, path, out_opts, std::cerr);
+		if (ret < 0)
+			return ret == -EINVAL ? kExitBadInput : kExitFailure;
+		std::printf("replay: %s -> %s/overlay.mp4, %s/summary.txt\n", path.c_str(), out_opts.dir.c_str(),
+			    out_opts.dir.c_str());
+		return kExitOk;
+	}
 	std::unique_ptr<FusionReplay> fusion;
 	if (!report_dir.empty()) {
 		fusion = std::make_unique<FusionReplay>();

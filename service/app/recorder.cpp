@@ -2,6 +2,7 @@
 #include "recorder.h"
 #include "cli.h"
 #include "record_sources.h"
+#include "serial_input.h"
 
 #include <bb/config/config.h>
 #include <bb/err.h>
@@ -21,22 +22,6 @@ namespace bb::app {
 
 namespace {
 
-// One configured serial input and its state.
-struct Port {
-	SerialPortConfig cfg;
-	std::string path;
-	bb_serial_config line{};
-	uint16_t channel = 0;
-	bb_serial *dev = nullptr;
-	bool is_file = false;
-	bool finished = false;       // file source read to its end
-	uint64_t next_open_ns = 0;   // when to try opening again
-	uint64_t file_start_ns = 0;  // file sources are paced like a UART from here
-	uint64_t file_bytes = 0;
-	bool ever_opened = false;
-	PortStats stats;
-};
-
 // One configured UDP input.
 struct UdpInput {
 	UdpInputConfig cfg;
@@ -44,18 +29,6 @@ struct UdpInput {
 	uint16_t channel = 0;
 	PortStats stats;
 };
-
-bb_serial_config lineSettings(const SerialPortConfig &c)
-{
-	bb_serial_config l{};
-	l.baud_bd = static_cast<uint32_t>(c.baud_bd);
-	l.data_bits = static_cast<uint8_t>(c.data_bits);
-	l.stop_bits = static_cast<uint8_t>(c.stop_bits);
-	l.parity = c.parity == Parity::kEven  ? BB_SERIAL_PARITY_EVEN
-		   : c.parity == Parity::kOdd ? BB_SERIAL_PARITY_ODD
-					      : BB_SERIAL_PARITY_NONE;
-	return l;
-}
 
 mcap::Compression compressionOf(Compression c)
 {
@@ -68,29 +41,6 @@ mcap::Compression compressionOf(Compression c)
 	default:
 		return mcap::Compression::Zstd;
 	}
-}
-
-void tryOpen(Port &p, uint64_t now, uint64_t retry_ns, std::ostream &log)
-{
-	const int ret = bb_serial_open(&p.dev, p.path.c_str(), &p.line);
-	if (ret < 0) {
-		p.dev = nullptr;
-		if (p.stats.open_failures++ == 0)
-			log << "record: " << p.cfg.name << ": cannot open " << p.path << ": "
-			    << bb_strerror(ret) << " (retrying every " << retry_ns / BB_NS_PER_MS
-			    << " ms)\n";
-		p.next_open_ns = now + retry_ns;
-		return;
-	}
-	p.is_file = !bb_serial_is_tty(p.dev);
-	p.stats.is_file = p.is_file;
-	if (p.ever_opened)
-		p.stats.reopens++;
-	if (p.ever_opened || p.stats.open_failures)
-		log << "record: " << p.cfg.name << ": " << p.path << " is open\n";
-	p.ever_opened = true;
-	p.file_start_ns = now;
-	p.file_bytes = 0;
 }
 
 } // namespace
@@ -129,13 +79,14 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 	writer.addMetadata(rec::kConfigMetadata,
 			   {{"path", opts.config_path}, {"yaml", configToYaml(cfg)}});
 
-	std::vector<std::unique_ptr<Port>> ports;
+	struct Port {
+		std::unique_ptr<SerialInput> in;
+		uint16_t channel = 0;
+	};
+	std::vector<Port> ports;
 	for (const SerialPortConfig &c : cfg.sensors.serial) {
-		auto p = std::make_unique<Port>();
-		p->cfg = c;
-		p->path = resolveDevicePath(c.device, opts.config_path);
-		p->line = lineSettings(c);
-		p->stats.name = c.name;
+		Port p;
+		p.in = std::make_unique<SerialInput>(c, resolveDevicePath(c.device, opts.config_path), opts.reopen_interval_ns);
 		ret = writer.addChannel(rec::serialTopic(c.name), rec::kSerialEncoding, 0,
 					{{"device", c.device},
 					 {"baud_bd", std::to_string(c.baud_bd)},
@@ -148,7 +99,7 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 			log << "record: cannot add channel for " << c.name << ": " << bb_strerror(ret) << "\n";
 			return ret;
 		}
-		p->channel = static_cast<uint16_t>(ret);
+		p.channel = static_cast<uint16_t>(ret);
 		ports.push_back(std::move(p));
 	}
 	std::vector<UdpInput> udps;
@@ -198,18 +149,13 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 		bool all_files_done = !ports.empty() && !devices;
 		std::vector<pollfd> fds;
 		bool pacing = false;
-		for (auto &pp : ports) {
-			Port &p = *pp;
-			if (!p.dev && !p.finished && now >= p.next_open_ns)
-				tryOpen(p, now, opts.reopen_interval_ns, log);
-			all_files_done = all_files_done && p.finished;
-			if (!p.dev)
-				continue;
-			if (p.is_file) {
+		for (Port &p : ports) {
+			const int fd = p.in->prepare(now, log);
+			all_files_done = all_files_done && p.in->finished();
+			if (p.in->pacing())
 				pacing = true; // regular files are always readable: pace by time
-				continue;
-			}
-			fds.push_back({bb_serial_fd(p.dev), POLLIN, 0});
+			else if (fd >= 0)
+				fds.push_back({fd, POLLIN, 0});
 		}
 		for (const UdpInput &u : udps)
 			if (u.sock)
@@ -230,46 +176,18 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 			break;
 		}
 
-		for (auto &pp : ports) {
-			Port &p = *pp;
-			if (!p.dev)
-				continue;
-			size_t want = buf.size();
-			if (p.is_file) {
-				// A file source delivers bytes at the line's baud rate, as a
-				// UART would: no more than the line time since it opened allows.
-				const uint64_t ct = bb_serial_char_time_ns(&p.line);
-				const uint64_t due = ct ? (now - p.file_start_ns) / ct : UINT64_MAX;
-				if (due <= p.file_bytes)
-					continue;
-				want = (size_t)std::min<uint64_t>(want, due - p.file_bytes);
-			}
+		for (Port &p : ports) {
 			uint64_t t_rx = 0;
-			const int n = bb_serial_read(p.dev, buf.data(), want, &t_rx);
-			if (n > 0) {
-				p.file_bytes += (uint64_t)n;
-				p.stats.bytes += (uint64_t)n;
-				p.stats.reads++;
-				ret = writer.write(p.channel, t_rx, bb_time_monotonic_ns(), buf.data(), (size_t)n);
-				if (ret < 0) {
-					log << "record: write failed: " << bb_strerror(ret) << "\n";
-					write_error = ret;
-					break;
-				}
-				result->messages++;
-			} else if (n == -ENODEV) {
-				bb_serial_close(p.dev);
-				p.dev = nullptr;
-				if (p.is_file) {
-					p.finished = true;
-				} else {
-					log << "record: " << p.cfg.name << ": " << p.path
-					    << " vanished; reopening\n";
-					p.next_open_ns = now + opts.reopen_interval_ns;
-				}
-			} else if (n != -EAGAIN) {
-				log << "record: " << p.cfg.name << ": read: " << bb_strerror(n) << "\n";
+			const int n = p.in->read(now, buf.data(), buf.size(), &t_rx, log);
+			if (n <= 0)
+				continue;
+			ret = writer.write(p.channel, t_rx, bb_time_monotonic_ns(), buf.data(), (size_t)n);
+			if (ret < 0) {
+				log << "record: write failed: " << bb_strerror(ret) << "\n";
+				write_error = ret;
+				break;
 			}
+			result->messages++;
 		}
 		for (UdpInput &u : udps) {
 			uint64_t t_rx = 0;
@@ -297,11 +215,9 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 		}
 	}
 
-	for (auto &pp : ports) {
-		if (pp->dev)
-			bb_serial_close(pp->dev);
-		result->ports.push_back(pp->stats);
-	}
+	for (Port &p : ports)
+		result->ports.push_back(p.in->stats());
+	ports.clear();
 	for (UdpInput &u : udps) {
 		bb_udp_close(u.sock);
 		result->ports.push_back(u.stats);

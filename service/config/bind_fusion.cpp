@@ -63,8 +63,9 @@ void bindFusionHeading(Binder &b, FusionHeading &c)
 		.doc("1-sigma of a heading reading, for ports without their own heading_sigma_deg.");
 	b.key("gate_sigma", c.gate_sigma).def(3.0).range(1, 100)
 		.doc("Innovation gate in standard deviations (PX4 EKF2_HDG_GATE: 2.6).");
-	b.key("timeout_s", c.timeout_s).def(2.0).range(0.2, 600).unit("s")
-		.doc("No heading fused for this long: HEADING LOST.");
+	b.key("timeout_s", c.timeout_s).def(1.0).range(0.2, 600).unit("s")
+		.doc("No heading fused for this long (or for 2.5 of the sensor's own intervals, if longer): "
+		     "HEADING LOST.");
 	b.key("freeze_s", c.freeze_s).def(2.0).range(0.2, 600).unit("s")
 		.doc("The same reading repeated this long while the gyros say the ship turned: HEADING FROZEN.");
 	b.key("magnetic_variation_deg", c.magnetic_variation_deg).def(0).range(-180, 180).unit("deg")

@@ -6,21 +6,53 @@ namespace bb::cfg {
 
 void bindOverlays(Binder &b, OverlaysConfig &c)
 {
-	b.key("highlight", c.highlight).def(true).doc("Highlight AIS targets and charted aids in the picture.");
-	b.key("zoom", c.zoom).def(false).doc("Zoomed inset of the selected target.");
-	b.key("grid", c.grid).def(false).doc("Bearing and elevation grid.");
-	b.key("range_rings", c.range_rings).def(true).doc("Range rings on the sea surface.");
-	b.key("trajectory", c.trajectory).def(true).doc("Predicted own-ship track.");
-	b.key("horizon", c.horizon).def(true).doc("Computed horizon line.");
-	b.key("heading_tape", c.heading_tape).def(true).doc("Heading tape along the top edge.");
-	b.key("state_panel", c.state_panel).def(false).doc("Panel with the navigation state and its uncertainty.");
-	b.key("palette", c.palette).def(Palette::kDay).doc("Colour palette for the light on the bridge.");
-	b.key("attitude_sigma_fade_deg", c.attitude_sigma_fade_deg).def(0.3).range(0.01, 10).unit("deg")
-		.doc("Overlays placed by attitude fade out once the attitude 1-sigma exceeds this.");
-	b.key("range_ring_spacing_m", c.range_ring_spacing_m).def(1852).range(10, 20000).unit("m")
-		.doc("Distance between range rings (1852 m = 1 NM).");
+	b.key("highlight", c.highlight).def(true)
+		.doc("Box and label on each charted aid and AIS target in the picture (name, type, range, bearing; "
+		     "ships: SOG, COG, CPA/TCPA).");
+	b.key("zoom", c.zoom).def(true).doc("Magnified inset beside targets too small to see (zoom_below_px).");
+	b.key("grid", c.grid).def(true)
+		.doc("Rectangular grid on the sea surface ahead (dissertation 8.3): grid_cell_m cells, grid_n cells "
+		     "each side of its centre grid_ahead_m ahead.");
+	b.key("range_rings", c.range_rings).def(true)
+		.doc("Range rings on the sea around own ship with bearing lines off the bow (dissertation 8.4).");
+	b.key("trajectory", c.trajectory).def(true)
+		.doc("Own ship's expected swept path from speed and rate of turn, as wide as her beam (8.5).");
+	b.key("horizon", c.horizon).def(true).doc("The geometric horizon line from the fused attitude.");
+	b.key("heading_tape", c.heading_tape).def(true).doc("True-bearing tape along the top edge with heading and COG.");
+	b.key("state_panel", c.state_panel).def(true)
+		.doc("Panel with own ship's position, heading, COG, SOG, fix and the filter's status and sigmas.");
+	b.key("palette", c.palette).def(Palette::kDay)
+		.doc("Colours for the light on the bridge: day, dusk, night (no white, dimmed; keeps dark adaptation).");
+	b.key("attitude_sigma_fade_deg", c.attitude_sigma_fade_deg).def(1.0).range(0.01, 10).unit("deg")
+		.doc("World-relative symbols fade, and a banner says why, once the attitude 1-sigma exceeds this. "
+		     "1 degree keeps the expected error under about 20 px at 2 km for focal lengths up to 1100 px "
+		     "(Table 7: 1 deg costs 6 px mean, 18 px worst at fx 796).");
+	b.key("range_ring_spacing_m", c.range_ring_spacing_m).def(150).range(10, 20000).unit("m")
+		.doc("Distance between range rings (dissertation: 150 m).");
+	b.key("range_ring_count", c.range_ring_count).def(2).range(1, 20).doc("Number of range rings.");
+	b.key("bearing_half_angle_deg", c.bearing_half_angle_deg).def(36).range(0, 180).unit("deg")
+		.doc("Bearing lines reach this far either side of the bow.");
+	b.key("bearing_sections", c.bearing_sections).def(8).range(1, 72)
+		.doc("Sections between the bearing lines (8 over +-36 deg: a line every 9 deg).");
+	b.key("grid_ahead_m", c.grid_ahead_m).def(500).range(0, 20000).unit("m").doc("Centre of the grid ahead of the camera.");
+	b.key("grid_cell_m", c.grid_cell_m).def({100, 25}).range(1, 5000).unit("m")
+		.doc("Grid cell along and across the heading (dissertation: 100 x 25 m).");
+	b.key("grid_n", c.grid_n).def({3, 10}).range(1, 100)
+		.doc("Cells either side of the centre, along and across (dissertation: n_x 3, n_y 10).");
 	b.key("trajectory_duration_s", c.trajectory_duration_s).def(120).range(1, 3600).unit("s")
 		.doc("How far ahead the predicted track reaches.");
+	b.key("zoom_below_px", c.zoom_below_px).def(14).range(1, 500).unit("px")
+		.doc("Targets whose projected size is below this get a zoom inset (Table 6: 1 m^2 at 2 km is a "
+		     "pixel or two).");
+	b.key("zoom_factor", c.zoom_factor).def(4).range(1.5, 16).doc("Magnification of the zoom insets.");
+	b.key("zoom_max", c.zoom_max).def(3).range(0, 10).doc("At most this many insets, nearest targets first.");
+	b.key("font_px", c.font_px).def(15).range(8, 64).unit("px").doc("Label text size.");
+	b.key("ais_max_range_m", c.ais_max_range_m).def(3704).range(100, 100000).unit("m")
+		.doc("AIS ships further than this are drawn only when selected or inside the caution zone (2 NM).");
+	b.key("cpa_caution_m", c.cpa_caution_m).def(926).range(0, 20000).unit("m")
+		.doc("Caution zone: a ship whose CPA is below this within tcpa_caution_s is always drawn, in the "
+		     "caution colour (0.5 NM).");
+	b.key("tcpa_caution_s", c.tcpa_caution_s).def(1200).range(0, 7200).unit("s").doc("The caution zone's TCPA limit.");
 }
 
 void bindDisplay(Binder &b, DisplayOutput &c)

@@ -207,6 +207,13 @@ void Fusion::addHeading(const bb_heading &h)
 		return;
 	}
 	newest_ns_ = std::max(newest_ns_, h.hdr.t_meas_ns);
+	// The sensor's own rate: a 1 Hz compass is not "lost" after 1 s.
+	if (last_heading_rx_ns_ && h.hdr.t_meas_ns > last_heading_rx_ns_) {
+		const double dt = sec(h.hdr.t_meas_ns, last_heading_rx_ns_);
+		if (dt < 30)
+			heading_interval_s_ += 0.1 * (dt - heading_interval_s_);
+	}
+	last_heading_rx_ns_ = h.hdr.t_meas_ns;
 	imuLessHeading(h);
 	if (imu_less_ && !aligned_) {
 		updateStatus(newest_ns_);
@@ -612,6 +619,10 @@ PoseEstimate Fusion::imuLessPose(uint64_t t_ns) const
 	if (!il_have_pos_ || !il_have_heading_)
 		return e;
 	const double dt_p = sec(t_ns, il_pos_t_ns_), dt_h = sec(t_ns, il_heading_t_ns_);
+	// Without an IMU nothing carries the pose across a lost sensor: an old
+	// fix or heading gives no pose at all (FAILED), never a stale one.
+	if (dt_p > p_.gnss_timeout_s || dt_h > headingTimeout())
+		return e;
 	const Eigen::Vector3d p_a = il_p_e_ea_m_ + il_v_e_m_s_ * dt_p;
 	const Geodetic g = ecefToGeodetic(p_a);
 	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(g.lat_deg, g.lon_deg);
@@ -724,6 +735,12 @@ PoseEstimate Fusion::poseAt(uint64_t t_ns) const
 
 // ---------------------------------------------------------------- status
 
+double Fusion::headingTimeout() const
+{
+	// The sensor's own rate: a 1 Hz compass is not "lost" after 1 s.
+	return std::max(p_.heading_timeout_s, 2.5 * heading_interval_s_);
+}
+
 void Fusion::updateStatus(uint64_t t)
 {
 	uint32_t r = 0;
@@ -734,7 +751,8 @@ void Fusion::updateStatus(uint64_t t)
 	if (last_imu_gap_ns_ && sec(t, last_imu_gap_ns_) < 1.0)
 		r |= kReasonImuGap;
 	const bool gnss_old = last_gnss_fused_ns_ == 0 || sec(t, last_gnss_fused_ns_) > p_.gnss_timeout_s;
-	const bool heading_old = last_heading_fused_ns_ == 0 || sec(t, last_heading_fused_ns_) > p_.heading_timeout_s;
+	const double heading_timeout_s = headingTimeout();
+	const bool heading_old = last_heading_fused_ns_ == 0 || sec(t, last_heading_fused_ns_) > heading_timeout_s;
 	if (gnss_frozen_)
 		r |= kReasonGnssFrozen;
 	else if (gnss_rejected_since_ns_ && sec(t, gnss_rejected_since_ns_) > 1.0)
@@ -751,7 +769,7 @@ void Fusion::updateStatus(uint64_t t)
 
 	if (imu_less_) {
 		const bool pos_ok = il_have_pos_ && sec(t, il_pos_t_ns_) <= p_.gnss_timeout_s;
-		const bool hdg_ok = il_have_heading_ && sec(t, il_heading_t_ns_) <= p_.heading_timeout_s;
+		const bool hdg_ok = il_have_heading_ && sec(t, il_heading_t_ns_) <= heading_timeout_s;
 		status_.mode = pos_ok && hdg_ok ? FusionMode::kDegraded
 			       : (il_have_pos_ || il_have_heading_) ? FusionMode::kFailed : FusionMode::kInitialising;
 	} else if (!aligned_) {

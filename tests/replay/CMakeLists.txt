@@ -66,3 +66,16 @@ set_tests_properties(probe_without_hardware PROPERTIES LABELS "replay" TIMEOUT 1
 bb_add_golden(probe_bad_config ARGS "probe|--config|{INPUT}"
   INPUT ${PROJECT_SOURCE_DIR}/tests/data/config/bad-unknown-key.yaml EXPECT_RC 2
   STDERR_MATCH "bad-unknown-key.yaml:11:1: frobnicate: unknown key")
+# bridgebox run: SIGHUP with a bad and a good file, SIGTERM (no GL: display none).
+add_test(NAME run_signals
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_signals.sh "${BB_EMULATOR_STR} $<TARGET_FILE:bridgebox>"
+    ${CMAKE_CURRENT_BINARY_DIR}/tmp/run_signals)
+set_tests_properties(run_signals PROPERTIES LABELS "replay" TIMEOUT 120 PASS_REGULAR_EXPRESSION "^ok")
+# bridgebox run on file sources with the overlay offscreen and a video out.
+add_test(NAME run_file_sources
+  COMMAND sh -c "$<TARGET_FILE:bridgebox> run --config ${PROJECT_SOURCE_DIR}/config/examples/demo-file-sources.yaml --duration 3 --display offscreen --out run_out > run.out && grep -q 'pictures' run.out && test -s run_out/run.mp4 && test -s run_out/run-000s.png"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+set_tests_properties(run_file_sources PROPERTIES LABELS "replay;gl" TIMEOUT 120)
+if(CMAKE_CROSSCOMPILING)
+  set_tests_properties(run_file_sources PROPERTIES DISABLED TRUE)
+endif()

@@ -158,6 +158,8 @@ void bindHeading(Binder &b, HeadingSpec &c)
 	b.key("variation_deg", c.variation_deg).def(c.variation_deg).range(-90, 90).unit("deg")
 		.doc("Magnetic variation (hdg), east positive.");
 	b.list("freezes", c.freezes, bindWindow).maxItems(100).doc("Intervals where the output repeats its last value.");
+	b.list("outages", c.outages, bindWindow).maxItems(100)
+		.doc("Intervals where the heading sensor sends nothing (a dead sensor or line; fault injection).");
 }
 
 void bindAis(Binder &b, AisSpec &c)

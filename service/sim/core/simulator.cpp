@@ -460,10 +460,15 @@ private:
 			TruthHeading h{};
 			h.t_mono_ns = e.t_ns;
 			h.true_deg = rad2deg(own_.truth().heading_rad);
-			const std::string text = heading_->sentences(t, own_.truth().heading_rad, &h.reported_true_deg);
-			heading_line_->send(e.t_ns + (uint64_t)std::llround(s_.heading.latency_ms * 1e6), text);
-			emit(e.t_ns, truth_heading_, e.t_ns, packTruth(h));
-			st_.heading_outputs++;
+			bool dead = false;
+			for (const TimeWindow &w : s_.heading.outages)
+				dead = dead || (t >= w.start_s && t < w.start_s + w.duration_s);
+			if (!dead) {
+				const std::string text = heading_->sentences(t, own_.truth().heading_rad, &h.reported_true_deg);
+				heading_line_->send(e.t_ns + (uint64_t)std::llround(s_.heading.latency_ms * 1e6), text);
+				emit(e.t_ns, truth_heading_, e.t_ns, packTruth(h));
+				st_.heading_outputs++;
+			}
 			push(monoTime(heading_->epochTime_s(e.index + 1)), Ev::kHeading, e.index + 1);
 			break;
 		}

@@ -83,7 +83,7 @@ TEST(ConfigLoad, VersionOnlyGivesTheDefaults)
 	EXPECT_EQ(d.sensors.imu.address, 0x68);
 	EXPECT_EQ(d.outputs.recording.chunk_duration_ms, 1000);
 	EXPECT_EQ(d.outputs.recording.directory, "/var/lib/bridgebox/recordings");
-	EXPECT_DOUBLE_EQ(d.overlays.attitude_sigma_fade_deg, 0.3);
+	EXPECT_DOUBLE_EQ(d.overlays.attitude_sigma_fade_deg, 1.0);
 	// List elements are defaulted too.
 	const bb::SerialPortConfig p;
 	EXPECT_EQ(p.baud_bd, 4800);

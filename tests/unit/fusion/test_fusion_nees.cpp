@@ -6,23 +6,44 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 using namespace bb;
 using namespace bb::test;
 
+namespace {
+
+// Quantile of chi2(k) (Wilson-Hilferty; within 0.5 % of the table for k >= 10).
+double chi2Quantile(double k, double z)
+{
+	const double a = 2.0 / (9.0 * k);
+	return k * std::pow(1 - a + z * std::sqrt(a), 3);
+}
+
+} // namespace
+
 TEST(FusionConsistency, Nees20Seeds)
 {
+	// Under the sanitizers and QEMU a smaller sample (the statistics are
+	// the host build's; there the point is that the code runs clean).
+#ifdef BB_TEST_SLOW_BUILD
+	constexpr int kRuns = 4;
+	constexpr double kDuration = 120;
+#else
 	constexpr int kRuns = 20;
+	constexpr double kDuration = 180;
+#endif
 	constexpr double kSettle = 60;
-	// chi2(3 * 20) 2.5 % and 97.5 % quantiles, divided by 20 runs.
-	constexpr double kLo = 40.48 / kRuns, kHi = 83.30 / kRuns;
+	// chi2(3 * runs) 2.5 % and 97.5 % quantiles, divided by the runs (20
+	// runs: 40.48 and 83.30 in the tables).
+	const double kLo = chi2Quantile(3.0 * kRuns, -1.96) / kRuns, kHi = chi2Quantile(3.0 * kRuns, 1.96) / kRuns;
 	std::map<long, std::pair<double, double>> sum; // by 0.1 s tick: (attitude, position)
 	std::map<long, int> count;
 	for (int k = 0; k < kRuns; k++) {
 		VoyageSpec v;
 		v.seed = 100 + k;
-		v.duration_s = 180;
+		v.duration_s = kDuration;
 		const app::FusionReplayResult r = runVoyage(v, "nees" + std::to_string(k));
 		for (const app::FusionErrorSample &x : r.series) {
 			if (x.t_s < kSettle || !std::isfinite(x.nees_att) || !std::isfinite(x.nees_pos))
@@ -45,7 +66,7 @@ TEST(FusionConsistency, Nees20Seeds)
 		pos_mean += p;
 		n++;
 	}
-	ASSERT_GT(n, 1000);
+	ASSERT_GT(n, 500);
 	att_mean /= n;
 	pos_mean /= n;
 	std::printf("NEES over %d runs: attitude mean %.2f (%.0f %% of epochs in [%.2f, %.2f]), position mean %.2f "

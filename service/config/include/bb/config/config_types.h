@@ -158,7 +158,20 @@ struct OverlaysConfig {
 	Palette palette{};
 	double attitude_sigma_fade_deg{};
 	double range_ring_spacing_m{};
+	int range_ring_count{};
+	double bearing_half_angle_deg{};
+	int bearing_sections{};
+	double grid_ahead_m{};
+	std::array<double, 2> grid_cell_m{};
+	std::array<int, 2> grid_n{};
 	double trajectory_duration_s{};
+	double zoom_below_px{};
+	double zoom_factor{};
+	int zoom_max{};
+	double font_px{};
+	double ais_max_range_m{};
+	double cpa_caution_m{};
+	double tcpa_caution_s{};
 };
 
 struct DisplayOutput {

@@ -118,6 +118,7 @@ private:
 	bool tryAlign(const bb_imu_sample &s);
 	void resetToGnss(const bb_gnss_fix &f);
 	void updateStatus(uint64_t t_ns);
+	double headingTimeout() const;
 	void imuLessGnss(const bb_gnss_fix &f);
 	void imuLessHeading(const bb_heading &h);
 	double headingSigma(const bb_heading &h) const;
@@ -151,6 +152,8 @@ private:
 	bool have_fix_ = false, have_heading_ = false;
 	bb_gnss_fix last_fix_{};
 	double gnss_variation_rad_ = NAN; // from the last RMC that had one
+	uint64_t last_heading_rx_ns_ = 0;
+	double heading_interval_s_ = 0.1;  // mean interval of the heading sensor
 	bb_heading last_heading_{};
 
 	// Integrity bookkeeping.

@@ -50,7 +50,7 @@ struct FusionParams {
 	double heading_sigma_rad = 0.0087; // default per source; see heading_sigma_by_source
 	std::map<uint16_t, double> heading_sigma_by_source;
 	double heading_gate_sigma = 3.0;
-	double heading_timeout_s = 2.0;
+	double heading_timeout_s = 1.0;    // or 2.5 intervals of a slower sensor
 	double heading_freeze_s = 2.0;     // identical readings this long while turning: frozen
 	double magnetic_variation_rad = 0; // used when the sentence carries none
 	std::vector<std::pair<double, double>> deviation_table_rad; // (magnetic heading, deviation)

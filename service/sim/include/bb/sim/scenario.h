@@ -150,6 +150,7 @@ struct HeadingSpec {
 	double deviation_deg = 0;          // HDG only
 	double variation_deg = 0;          // HDG only, east positive
 	std::vector<TimeWindow> freezes;   // repeats its last value (fault injection)
+	std::vector<TimeWindow> outages;   // sends nothing: the sensor or its line is dead
 };
 
 struct AisSpec {

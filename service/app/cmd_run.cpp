@@ -1,0 +1,261 @@
+// SPDX-License-Identifier: MIT
+// bridgebox run --config FILE: the box. Input threads (run_inputs.h) feed the
+// pipeline (service/pipeline) in arrival order; each camera frame is drawn
+// with its overlay on the configured display (KMS on HDMI, or offscreen).
+// SIGINT/SIGTERM stop cleanly; SIGHUP reloads the configuration, and a bad
+// new one is rejected with check-config's messages while the old one stays
+// in force. A status line goes to stderr every 5 s (the journal on the box).
+#include "cli.h"
+#include "gl_frame_renderer.h"
+#include "load_config.h"
+#include "run_inputs.h"
+
+#include <bb/capture/frame_codec.h>
+#include <bb/config/config.h>
+#include <bb/err.h>
+#include <bb/output/video_writer.h>
+#include <bb/pipeline/pipeline.h>
+#include <bb/time.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <getopt.h>
+#include <iostream>
+#include <sys/stat.h>
+
+namespace bb::app {
+
+namespace {
+
+const char kUsage[] =
+	"usage: bridgebox run [--config FILE] [--duration S] [--display auto|kms|offscreen|none]\n"
+	"                     [--out DIR]\n\n"
+	"Run the box: read the configured inputs, fuse, draw the overlay on each camera\n"
+	"frame and show it (KMS on HDMI, or offscreen). Without a camera the overlay is\n"
+	"drawn on a blank background at the configured frame rate.\n\n"
+	"  --config FILE   bridgebox.yaml (default: the built-in default.yaml)\n"
+	"  --duration S    stop after S seconds (tests); default: until SIGINT/SIGTERM\n"
+	"  --display D     instead of outputs.display.backend\n"
+	"  --out DIR       also write DIR/run.mp4 and a still every 10 s\n"
+	"SIGHUP reloads the configuration file (a bad file is rejected, the old one stays).\n";
+
+std::atomic<int> g_signal{0};
+
+void onSignal(int sig)
+{
+	g_signal = sig;
+}
+
+class RunVideoSink : public pipeline::PictureSink
+{
+public:
+	explicit RunVideoSink(std::string dir) : dir_(std::move(dir)) {}
+	int picture(const uint8_t *rgb, int w, int h, uint64_t t_ns) override
+	{
+		if (!open_) {
+			const int ret = video_.open(dir_ + "/run.mp4", w, h, fps_);
+			if (ret < 0)
+				return ret;
+			open_ = true;
+			t0_ = t_ns;
+		}
+		if ((double)(t_ns - t0_) * 1e-9 >= next_still_s_) {
+			cv::Mat img(h, w, CV_8UC3, const_cast<uint8_t *>(rgb)), bgr;
+			cv::cvtColor(img, bgr, cv::COLOR_RGB2BGR);
+			char name[64];
+			std::snprintf(name, sizeof name, "/run-%03.0fs.png", next_still_s_);
+			cv::imwrite(dir_ + name, bgr);
+			next_still_s_ += 10;
+		}
+		return video_.write(rgb, w * 3);
+	}
+	void setFps(double fps) { fps_ = fps; }
+	int close() { return video_.close(); }
+
+private:
+	std::string dir_;
+	output::VideoWriter video_;
+	bool open_ = false;
+	double fps_ = 10, next_still_s_ = 0;
+	uint64_t t0_ = 0;
+};
+
+struct RunOptions {
+	std::string config_path;
+	double duration_s = 0;
+	std::string display; // "" = from the config
+	std::string out_dir;
+};
+
+// One run with one configuration. Returns 0 when stopped, 1 when a valid new
+// configuration was loaded into *cfg (run again), -errno on a fatal error.
+int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
+{
+	render::DisplayKind kind = render::DisplayKind::kAuto;
+	const std::string want = !o.display.empty() ? o.display : enumName(cfg->outputs.display.backend);
+	if (render::parseDisplayKind(want, &kind) < 0) {
+		std::fprintf(stderr, "run: --display: '%s' is not auto, kms, offscreen or none\n", want.c_str());
+		return -EINVAL;
+	}
+	const int w = cfg->installation.camera.image_size_px[0], h = cfg->installation.camera.image_size_px[1];
+	std::unique_ptr<GlFrameRenderer> renderer;
+	if (kind != render::DisplayKind::kNone) {
+		renderer = std::make_unique<GlFrameRenderer>();
+		std::string why;
+		const int ret = renderer->init(w, h, &why, kind, cfg->outputs.display.connector);
+		std::fprintf(stderr, "run: display %s%s%s\n", ret < 0 ? "unavailable" : renderer->describe().c_str(),
+			     why.empty() ? "" : ": ", why.c_str());
+		if (ret < 0)
+			renderer.reset(); // fusion and outputs go on without a picture
+	}
+	pipeline::Pipeline p(*cfg, std::move(renderer));
+	std::unique_ptr<RunVideoSink> video;
+	if (!o.out_dir.empty()) {
+		mkdir(o.out_dir.c_str(), 0755);
+		video = std::make_unique<RunVideoSink>(o.out_dir);
+		video->setFps(cfg->sensors.camera.fps_hz);
+		p.addSink(video.get());
+	}
+	RunInputs inputs(*cfg, o.config_path, std::cerr);
+	inputs.start();
+
+	const double fps = cfg->sensors.camera.fps_hz;
+	const uint64_t frame_ns = (uint64_t)(1e9 / fps);
+	uint64_t next_blank = bb_time_monotonic_ns(), next_status = next_blank + 5 * BB_NS_PER_S;
+	uint64_t frames = 0;
+	double latency_ms_max = 0, latency_ms_sum = 0;
+	int result = 0;
+	CameraFrameCopy frame;
+	while (true) {
+		const int sig = g_signal.exchange(0);
+		if (sig == SIGINT || sig == SIGTERM)
+			break;
+		if (sig == SIGHUP) {
+			Config fresh;
+			std::fprintf(stderr, "run: SIGHUP: reloading %s\n", o.config_path.c_str());
+			if (!o.config_path.empty() && loadConfigOrReport(o.config_path, &fresh, std::cerr)) {
+				*cfg = fresh;
+				result = 1;
+				break;
+			}
+			std::fprintf(stderr, "run: the new configuration is rejected; the old one stays in force\n");
+		}
+		const uint64_t now = bb_time_monotonic_ns();
+		if (t_end_ns && now >= t_end_ns)
+			break;
+		for (InputItem &it : inputs.take(10)) {
+			switch (it.kind) {
+			case InputItem::kSerial:
+				p.serialBytes(it.port, it.bytes.data(), it.bytes.size(), it.t_ns);
+				break;
+			case InputItem::kUdp:
+				p.udpDatagram(it.port, it.bytes.data(), it.bytes.size(), it.t_ns);
+				break;
+			case InputItem::kImu:
+				p.imuBurst(it.bytes.data(), it.bytes.size(), it.t_ns);
+				break;
+			}
+		}
+		int ret = 0;
+		if (inputs.takeFrame(&frame)) {
+			ret = p.frame(frame.frame);
+			const double ms = (double)(bb_time_monotonic_ns() - frame.frame.frame.hdr.t_meas_ns) * 1e-6;
+			latency_ms_max = std::max(latency_ms_max, ms);
+			latency_ms_sum += ms;
+			frames++;
+		} else if (!inputs.hasCamera() && bb_time_monotonic_ns() >= next_blank) {
+			// No camera: the overlay alone, on the frame clock.
+			const uint64_t t = bb_time_monotonic_ns();
+			p.tick(t);
+			ret = p.blankFrame(t, w, h);
+			const double ms = (double)(bb_time_monotonic_ns() - t) * 1e-6;
+			latency_ms_max = std::max(latency_ms_max, ms);
+			latency_ms_sum += ms;
+			frames++;
+			next_blank += frame_ns;
+			if (next_blank < t)
+				next_blank = t + frame_ns; // behind: skip, do not catch up
+		}
+		if (ret < 0)
+			std::fprintf(stderr, "run: frame: %s\n", bb_strerror(ret));
+		if (bb_time_monotonic_ns() >= next_status) {
+			const InputCounters c = inputs.counters();
+			std::fprintf(stderr, "run: %s | capture to present: mean %.0f ms, max %.0f ms | camera %llu frames, "
+					     "%llu dropped | input waits %llu\n",
+				     p.statusLine().c_str(), frames ? latency_ms_sum / frames : 0.0, latency_ms_max,
+				     (unsigned long long)c.frames, (unsigned long long)c.frames_dropped,
+				     (unsigned long long)c.producer_waits);
+			next_status += 5 * BB_NS_PER_S;
+		}
+	}
+	inputs.stop();
+	if (video)
+		video->close();
+	const InputCounters c = inputs.counters();
+	std::printf("run: %s\n", p.statusLine().c_str());
+	std::printf("run: %llu pictures, capture to present mean %.1f ms, max %.1f ms; camera frames %llu, dropped %llu\n",
+		    (unsigned long long)frames, frames ? latency_ms_sum / frames : 0.0, latency_ms_max,
+		    (unsigned long long)c.frames, (unsigned long long)c.frames_dropped);
+	return result;
+}
+
+} // namespace
+
+int cmdRun(int argc, char **argv)
+{
+	static const option opts[] = {
+		{"config", required_argument, nullptr, 'c'},
+		{"duration", required_argument, nullptr, 'd'},
+		{"display", required_argument, nullptr, 'D'},
+		{"out", required_argument, nullptr, 'o'},
+		{"help", no_argument, nullptr, 'h'},
+		{nullptr, 0, nullptr, 0},
+	};
+	RunOptions o;
+	int c;
+	optind = 1;
+	while ((c = getopt_long(argc, argv, "h", opts, nullptr)) != -1) {
+		switch (c) {
+		case 'c':
+			o.config_path = optarg;
+			break;
+		case 'd':
+			if (!parseSeconds(optarg, &o.duration_s) || o.duration_s <= 0) {
+				std::fprintf(stderr, "bridgebox run: --duration: '%s' is not a number of seconds\n", optarg);
+				return kExitBadInput;
+			}
+			break;
+		case 'D':
+			o.display = optarg;
+			break;
+		case 'o':
+			o.out_dir = optarg;
+			break;
+		default:
+			return usage(kUsage, c == 'h');
+		}
+	}
+	if (optind != argc)
+		return usage(kUsage, false);
+	Config cfg;
+	if (!loadConfigOrReport(o.config_path, &cfg, std::cerr))
+		return kExitBadInput;
+	struct sigaction sa {};
+	sa.sa_handler = onSignal;
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGINT, &sa, nullptr);
+	sigaction(SIGTERM, &sa, nullptr);
+	sigaction(SIGHUP, &sa, nullptr);
+	const uint64_t t_end = o.duration_s > 0 ? bb_time_monotonic_ns() + (uint64_t)(o.duration_s * 1e9) : 0;
+	int ret;
+	while ((ret = runOnce(&cfg, o, t_end)) == 1)
+		std::fprintf(stderr, "run: configuration reloaded\n");
+	return ret < 0 ? kExitFailure : kExitOk;
+}
+
+} // namespace bb::app

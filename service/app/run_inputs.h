@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+// The input threads of `bridgebox run`: one per serial port, UDP socket,
+// the IMU and the camera. Sensor data goes into one bounded queue in
+// arrival order; producers wait when it is full, so no IMU or NMEA byte is
+// ever dropped (a waiting producer is counted). Camera frames go into a
+// one-frame mailbox: a frame the pipeline has not taken when the next one
+// arrives is dropped and counted (overload sheds frames, never sensor data).
+#pragma once
+
+#include <bb/capture/frame_source.h>
+#include <bb/config/config_types.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <ostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace bb::app {
+
+struct InputItem {
+	enum Kind { kSerial, kUdp, kImu } kind = kSerial;
+	size_t port = 0;
+	uint64_t t_ns = 0;
+	std::vector<uint8_t> bytes;
+};
+
+struct CameraFrameCopy {
+	capture::Frame frame{};          // frame.cpu points into pixels
+	std::vector<uint8_t> pixels;
+};
+
+struct InputCounters {
+	uint64_t items = 0, producer_waits = 0, frames = 0, frames_dropped = 0;
+};
+
+class RunInputs
+{
+public:
+	RunInputs(const Config &cfg, const std::string &config_path, std::ostream &log);
+	~RunInputs(); // stops and joins
+	void start();
+	void stop();
+	// Everything queued, waiting up to timeout_ms for the first item.
+	std::vector<InputItem> take(int timeout_ms);
+	// The newest frame, if one arrived since the last call.
+	bool takeFrame(CameraFrameCopy *out);
+	InputCounters counters();
+	bool hasCamera() const { return camera_configured_; }
+
+private:
+	void push(InputItem &&item);
+	void serialThread(size_t port);
+	void udpThread(size_t port);
+	void imuThread();
+	void cameraThread();
+
+	Config cfg_;
+	std::string config_path_;
+	std::ostream &log_;
+	std::mutex log_mutex_;
+	std::atomic<bool> stop_{false};
+	std::vector<std::thread> threads_;
+	std::mutex m_;
+	std::condition_variable not_empty_, not_full_;
+	std::deque<InputItem> q_;
+	bool have_frame_ = false;
+	CameraFrameCopy frame_;
+	InputCounters c_;
+	bool camera_configured_ = false;
+	static constexpr size_t kCapacity = 20000;
+};
+
+} // namespace bb::app

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+#include <bb/core/camera_model.h>
+
+#include <cmath>
+
+namespace bb {
+
+CameraModel::CameraModel(int width_px, int height_px, double fx, double fy, double cx, double cy,
+			 const std::array<double, 5> &dist)
+	: w_(width_px), h_(height_px), fx_(fx), fy_(fy), cx_(cx), cy_(cy), d_(dist)
+{
+	// Find where the radial distortion stops increasing: d/dr of
+	// r (1 + k1 r^2 + k2 r^4 + k3 r^6) = 1 + 3 k1 r^2 + 5 k2 r^4 + 7 k3 r^6.
+	// Scan r^2 up to a field far wider than any camera's (about 170 deg).
+	const double k1 = d_[0], k2 = d_[1], k3 = d_[4];
+	r2_max_ = 1e6;
+	if (k1 != 0 || k2 != 0 || k3 != 0) {
+		for (double r2 = 0; r2 < 150.0; r2 += 0.001) {
+			if (1 + 3 * k1 * r2 + 5 * k2 * r2 * r2 + 7 * k3 * r2 * r2 * r2 <= 0) {
+				r2_max_ = r2;
+				break;
+			}
+		}
+		if (r2_max_ == 1e6)
+			r2_max_ = 150.0;
+	}
+}
+
+bool CameraModel::projectNormalized(const Eigen::Vector2d &xy, Eigen::Vector2d *uv) const
+{
+	const double x = xy.x(), y = xy.y();
+	const double r2 = x * x + y * y;
+	if (r2 > r2_max_)
+		return false;
+	const double k1 = d_[0], k2 = d_[1], p1 = d_[2], p2 = d_[3], k3 = d_[4];
+	// As cv::projectPoints: radial then tangential, then the intrinsics.
+	const double radial = 1 + r2 * (k1 + r2 * (k2 + r2 * k3));
+	const double xd = x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x);
+	const double yd = y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y;
+	*uv = Eigen::Vector2d(fx_ * xd + cx_, fy_ * yd + cy_);
+	return true;
+}
+
+bool CameraModel::project(const Eigen::Vector3d &p_c, Eigen::Vector2d *uv, double min_z_m) const
+{
+	if (!(p_c.z() >= min_z_m))
+		return false;
+	return projectNormalized(Eigen::Vector2d(p_c.x() / p_c.z(), p_c.y() / p_c.z()), uv);
+}
+
+bool CameraModel::inImage(const Eigen::Vector2d &uv, double margin) const
+{
+	return uv.x() >= -0.5 - margin && uv.y() >= -0.5 - margin && uv.x() <= w_ - 0.5 + margin &&
+	       uv.y() <= h_ - 0.5 + margin;
+}
+
+} // namespace bb

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+// Shared by the composer's files: the frame's geometry (camera pose, local
+// level frame, sea surface, horizon) and drawing helpers.
+#pragma once
+
+#include <bb/overlay/composer.h>
+#include <bb/overlay/palette.h>
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace bb::overlay::detail {
+
+struct Frame {
+	const CameraModel *cam = nullptr;
+	const OverlaySettings *s = nullptr;
+	const MeasureText *measure = nullptr;
+	Palette pal;
+	Eigen::Matrix3d R_c_e;                // ECEF -> camera
+	Eigen::Vector3d p_e_ec;               // camera in ECEF
+	Eigen::Matrix3d R_e_n;                // local level (NED) at the camera
+	double cam_lat = 0, cam_lon = 0;
+	double cam_height_m = 40;             // above the sea surface
+	double horizon_m = 20000;             // distance to the geometric horizon
+	double heading_rad = 0;               // own ship's, true
+	Eigen::Vector3d p_e_sea;              // the sea surface below the camera
+
+	// Camera-frame point of an ECEF point; and its pixel (false if not visible).
+	Eigen::Vector3d toCamera(const Eigen::Vector3d &p_e) const { return R_c_e * (p_e - p_e_ec); }
+	bool pixel(const Eigen::Vector3d &p_e, Eigen::Vector2d *uv) const;
+	// A point on the sea surface, north/east of the camera's nadir.
+	Eigen::Vector3d sea(double north_m, double east_m) const;
+	// Ship-relative sea point: forward/right (starboard) of the camera's nadir.
+	Eigen::Vector3d seaAhead(double ahead_m, double right_m) const;
+	// Below the geometric horizon (seen by the camera) at this distance?
+	bool beforeHorizon(double distance_m, double target_height_m = 0) const;
+};
+
+// A world polyline: sample the segment between ECEF points densely (the
+// lens distortion bends straight lines) and keep the visible runs.
+void addWorldLine(const Frame &f, const std::vector<Eigen::Vector3d> &pts_e, float width, Rgba colour, DrawList *out);
+
+void drawSeaGrid(const Frame &f, DrawList *out);
+void drawRangeRings(const Frame &f, DrawList *out);
+void drawTrajectory(const Frame &f, const OwnShipState &own, DrawList *out);
+void drawHorizon(const Frame &f, DrawList *out);
+void drawHeadingTape(const Frame &f, const OwnShipState &own, DrawList *out, Box *reserved);
+void drawStatePanel(const Frame &f, const FrameInput &in, DrawList *out, Box *reserved);
+
+std::string formatRange(double m);   // "850 m", "1.42 NM"
+std::string formatSpeedKn(double m_s);
+
+} // namespace bb::overlay::detail

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+// What the composer needs to know for one frame, as plain values: the pose
+// of the camera at the frame's time (from fusion), own ship's state, the
+// targets (from service/nav), and the settings. The pipeline fills it.
+#pragma once
+
+#include <bb/core/camera_model.h>
+#include <bb/fusion/fusion.h>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace bb::overlay {
+
+// Where a target is known from (bits).
+enum TargetSource : uint32_t { kFromChart = 1u << 0, kFromAis = 1u << 1, kFromCamera = 1u << 2 };
+
+// The colour of a target's symbol: the colour of the mark itself (IALA: a
+// port-hand mark is red in region A and green in region B), or a ship.
+enum class TargetRole { kRed, kGreen, kCardinal, kIsolatedDanger, kSafeWater, kSpecial, kShip, kOther };
+
+struct OverlayTarget {
+	uint32_t id = 0;              // stable across frames (label hysteresis)
+	bool is_ship = false;
+	uint32_t sources = 0;         // TargetSource bits
+	TargetRole role = TargetRole::kOther;
+	std::string name;             // "P1", "MAERSK KOTKA"
+	std::string type;             // "port lateral", "cargo"
+	double lat_deg = 0, lon_deg = 0;
+	double height_m = 2;          // of the point to mark, above the sea
+	double size_m = 2;            // across, for the box (ships: length)
+	double range_m = 0, bearing_deg = 0;
+	double sog_m_s = NAN, cog_deg = NAN; // ships
+	double cpa_m = NAN, tcpa_s = NAN;
+	bool caution = false;         // inside the CPA/TCPA caution zone
+	bool selected = false;
+};
+
+struct OwnShipState {
+	bool valid = false;
+	double lat_deg = 0, lon_deg = 0;
+	double heading_deg = 0, cog_deg = NAN, sog_m_s = NAN, rot_deg_s = 0;
+	std::string fix;              // "GNSS fix", "DGNSS", "no fix"
+};
+
+struct OverlaySettings {
+	bool highlight = true, zoom = true, grid = true, range_rings = true, trajectory = true;
+	bool horizon = true, heading_tape = true, state_panel = true;
+	int palette = 0;                     // 0 day, 1 dusk, 2 night
+	double fade_sigma_deg = 1.0;         // attitude 1-sigma beyond which world symbols fade
+	double grid_ahead_m = 500, grid_cell_x_m = 100, grid_cell_y_m = 25;
+	int grid_nx = 3, grid_ny = 10;
+	double ring_spacing_m = 150;
+	int ring_count = 2;
+	double bearing_half_angle_deg = 36;
+	int bearing_sections = 8;
+	double trajectory_s = 120;
+	double beam_m = 32;
+	double zoom_below_px = 14;           // targets whose box is smaller get an inset
+	double zoom_factor = 4;
+	int zoom_max = 3;
+	float font_px = 15;
+};
+
+struct FrameInput {
+	uint64_t t_ns = 0;
+	fusion::PoseEstimate pose;           // at t_ns; camera and ship
+	double sea_height_m = 0;             // ellipsoidal height of the sea surface here
+	OwnShipState own;
+	std::vector<OverlayTarget> targets;
+	int stale_targets = 0;               // AIS targets not drawn because they are stale
+};
+
+} // namespace bb::overlay

@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: MIT
+// The bridgebox pipeline: raw inputs in (serial/UDP bytes, IMU FIFO bursts,
+// camera frames), the picture with its overlay out. One object holds the
+// sensor decoding (service/ingest, the IMU timestamper), the filter
+// (service/fusion), the navigational picture (service/nav) and the overlay
+// (service/overlay); the renderer and the outputs plug in behind small
+// interfaces. Live mode (`bridgebox run`) and replay (`bridgebox replay
+// --out`) differ only in who calls these functions: input threads, or a
+// recording read in order. It never reads a clock: times come with the
+// inputs (a wall-clock measurement for the latency figures is the caller's).
+//
+// Not thread-safe: live mode serialises the calls (docs/PIPELINE.md).
+#pragma once
+
+#include <bb/capture/frame_source.h>
+#include <bb/config/config_types.h>
+#include <bb/fusion/fusion.h>
+#include <bb/imu_timestamper.h>
+#include <bb/ingest/nmea_sampler.h>
+#include <bb/overlay/composer.h>
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bb::nav {
+class TargetTable;
+}
+
+namespace bb::pipeline {
+
+// Draws the camera frame and the overlay into an RGB image of the frame's
+// size (service/render's OverlayRenderer behind it; tests may stub it).
+class FrameRenderer
+{
+public:
+	virtual ~FrameRenderer() = default;
+	// frame: RGB24 pixels of width x height (stride width*3), or nullptr
+	// for a blank background.
+	virtual int render(const uint8_t *rgb, int width_px, int height_px, const overlay::DrawList &list,
+			   std::vector<uint8_t> *out_rgb) = 0;
+	virtual overlay::Vec2 measure(const std::string &utf8, float size_px, bool bold) = 0;
+};
+
+// Receives every rendered picture.
+class PictureSink
+{
+public:
+	virtual ~PictureSink() = default;
+	virtual int picture(const uint8_t *rgb, int width_px, int height_px, uint64_t t_frame_ns) = 0;
+};
+
+struct PipelineStats {
+	uint64_t frames_in = 0, frames_rendered = 0, frames_dropped = 0, frames_undecodable = 0;
+	uint64_t imu_samples = 0, gnss_fixes = 0, headings = 0, ais_reports = 0;
+	uint64_t frames_faded = 0, frames_without_pose = 0;
+	double pose_age_ms_max = 0, pose_age_ms_sum = 0;      // frame time - filter state time (aligned frames)
+	uint64_t pose_age_n = 0;
+	double extrapolated_ms_max = 0;                        // beyond the newest IMU sample
+	std::map<std::string, uint64_t> banners;               // banner text -> frames
+};
+
+class Pipeline
+{
+public:
+	Pipeline(const Config &cfg, std::unique_ptr<FrameRenderer> renderer);
+	~Pipeline();
+
+	void addSink(PictureSink *sink) { sinks_.push_back(sink); }
+
+	// Raw inputs. port: index of the port in cfg.sensors.serial (serial) or
+	// cfg.sensors.udp (udp).
+	void serialBytes(size_t port, const uint8_t *data, size_t len, uint64_t t_rx_ns);
+	void udpDatagram(size_t port, const uint8_t *data, size_t len, uint64_t t_rx_ns);
+	void imuBurst(const uint8_t *data, size_t len, uint64_t t_read_ns);
+	// Time passes without an input (live: a tick; replay: any message).
+	void tick(uint64_t t_ns);
+	// A camera frame (any fourcc FrameDecoder handles): decode, pose at its
+	// time, compose, render, hand to the sinks. Returns 0 or -errno.
+	int frame(const capture::Frame &f);
+	// A frame without pixels (camera backend none): the overlay on a blank
+	// background at time t.
+	int blankFrame(uint64_t t_ns, int width_px, int height_px);
+
+	void setPalette(int palette);
+	const PipelineStats &stats() const { return st_; }
+	const fusion::Fusion &fusion() const { return *fusion_; }
+	const overlay::Composer::Stats &lastOverlay() const { return last_overlay_; }
+	// A one-line status ("ALIGNED | 1234 frames, 0 dropped | ...").
+	std::string statusLine() const;
+
+private:
+	int renderAndEmit(const uint8_t *rgb, int w, int h, uint64_t t_ns);
+	overlay::FrameInput frameInput(uint64_t t_ns);
+
+	Config cfg_;
+	std::unique_ptr<FrameRenderer> renderer_;
+	std::unique_ptr<fusion::Fusion> fusion_;
+	std::unique_ptr<nav::TargetTable> nav_;
+	std::unique_ptr<overlay::Composer> composer_;
+	std::vector<ingest::NmeaSampler> serial_, udp_;
+	ingest::SampleSink sink_;
+	bool have_imu_ = false;
+	bb_imu_timestamper imu_ts_{};
+	std::vector<bb_imu_sample> imu_buf_;
+	std::vector<PictureSink *> sinks_;
+	PipelineStats st_;
+	overlay::Composer::Stats last_overlay_;
+	overlay::DrawList list_;
+	std::vector<uint8_t> out_rgb_, decoded_;
+	void *decoder_ = nullptr; // capture::FrameDecoder
+	bb_gnss_fix last_fix_{};
+	bool have_fix_ = false;
+	double last_heading_deg_ = NAN;
+	uint64_t last_heading_t_ns_ = 0;
+	double rot_deg_s_ = 0;
+};
+
+// The composer's settings from the configuration's `overlays` and ship.
+overlay::OverlaySettings overlaySettingsFromConfig(const Config &c);
+// The camera model of the installation.
+CameraModel cameraModelFromConfig(const Config &c);
+
+} // namespace bb::pipeline

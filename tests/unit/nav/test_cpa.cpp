@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: MIT
+// CPA/TCPA, range and bearing against hand-computed cases (docs/NAV.md,
+// "CPA and TCPA").
+#include "nav_test_util.h"
+
+#include <bb/nav/cpa.h>
+
+#include <gtest/gtest.h>
+
+namespace bb::nav {
+namespace {
+
+using namespace test;
+using Eigen::Vector2d;
+
+// Signed difference of two bearings, in (-180, 180]: 359.9999 is 0.
+double bearingDiff_deg(double a_deg, double b_deg)
+{
+	return std::remainder(a_deg - b_deg, 360.0);
+}
+
+TEST(NavCpa, HeadOn)
+{
+	// Own ship north at 5 m/s, target 2000 m ahead south at 5 m/s:
+	// closing at 10 m/s, they meet in 200 s.
+	const Approach a = closestApproach(Vector2d(0, 2000), Vector2d(0, -5) - Vector2d(0, 5));
+	EXPECT_NEAR(a.tcpa_s, 200.0, 1e-9);
+	EXPECT_NEAR(a.cpa_m, 0.0, 1e-9);
+	// 100 m to starboard of the line: passes 100 m off, same time
+	const Approach b = closestApproach(Vector2d(100, 2000), Vector2d(0, -10));
+	EXPECT_NEAR(b.tcpa_s, 200.0, 1e-9);
+	EXPECT_NEAR(b.cpa_m, 100.0, 1e-9);
+}
+
+TEST(NavCpa, Crossing)
+{
+	// Own north at 10 m/s; target 1000 m east, 1000 m north, west at
+	// 10 m/s: relative velocity (-10, -10), collision at 100 s.
+	const Approach a = closestApproach(Vector2d(1000, 1000), Vector2d(-10, 0) - Vector2d(0, 10));
+	EXPECT_NEAR(a.tcpa_s, 100.0, 1e-9);
+	EXPECT_NEAR(a.cpa_m, 0.0, 1e-9);
+	// Target at (1000, 500): p.v = -15000, |v|^2 = 200 -> TCPA 75 s;
+	// p + 75 v = (250, -250) -> CPA 250 sqrt(2).
+	const Approach b = closestApproach(Vector2d(1000, 500), Vector2d(-10, -10));
+	EXPECT_NEAR(b.tcpa_s, 75.0, 1e-9);
+	EXPECT_NEAR(b.cpa_m, 250.0 * std::sqrt(2.0), 1e-9);
+}
+
+TEST(NavCpa, DivergingHasNegativeTcpaAndCpaIsTheCurrentRange)
+{
+	// Target 1000 m north going north at 10 m/s, own ship stopped: the
+	// closest point was 100 s ago; by convention CPA = the range now.
+	const Approach a = closestApproach(Vector2d(0, 1000), Vector2d(0, 10));
+	EXPECT_NEAR(a.tcpa_s, -100.0, 1e-9);
+	EXPECT_NEAR(a.cpa_m, 1000.0, 1e-9);
+	// Past a crossing: (300, 400) moving (3, 4) away
+	const Approach b = closestApproach(Vector2d(300, 400), Vector2d(3, 4));
+	EXPECT_LT(b.tcpa_s, 0.0);
+	EXPECT_NEAR(b.cpa_m, 500.0, 1e-9);
+}
+
+TEST(NavCpa, NoRelativeMotionKeepsTheRange)
+{
+	const Approach a = closestApproach(Vector2d(600, 800), Vector2d(0, 0));
+	EXPECT_DOUBLE_EQ(a.cpa_m, 1000.0);
+	EXPECT_DOUBLE_EQ(a.tcpa_s, 0.0);
+}
+
+TEST(NavCpa, UnknownMotionGivesNan)
+{
+	const Approach a = closestApproach(Vector2d(600, 800), Vector2d(NAN, 0));
+	EXPECT_TRUE(std::isnan(a.cpa_m));
+	EXPECT_TRUE(std::isnan(a.tcpa_s));
+	EXPECT_TRUE(std::isnan(closestApproach(Vector2d(NAN, 1), Vector2d(0, 1)).cpa_m));
+}
+
+TEST(NavCpa, BearingAndVelocityConventions)
+{
+	EXPECT_NEAR(trueBearing_deg(Vector2d(0, 1)), 0.0, 1e-12);
+	EXPECT_NEAR(trueBearing_deg(Vector2d(1, 0)), 90.0, 1e-12);
+	EXPECT_NEAR(trueBearing_deg(Vector2d(0, -1)), 180.0, 1e-12);
+	EXPECT_NEAR(trueBearing_deg(Vector2d(-1, 0)), 270.0, 1e-12);
+	EXPECT_NEAR(trueBearing_deg(Vector2d(-1, 1)), 315.0, 1e-12);
+	EXPECT_TRUE(std::isnan(trueBearing_deg(Vector2d(0, 0))));
+
+	const Vector2d east = velocityFromSogCog_en_m_s(5, 90);
+	EXPECT_NEAR(east.x(), 5.0, 1e-12);
+	EXPECT_NEAR(east.y(), 0.0, 1e-12);
+	EXPECT_TRUE(velocityFromSogCog_en_m_s(0, NAN).isZero()); // stopped, course n/a
+	EXPECT_FALSE(velocityFromSogCog_en_m_s(3, NAN).allFinite());
+	EXPECT_FALSE(velocityFromSogCog_en_m_s(NAN, 90).allFinite());
+}
+
+TEST(NavCpa, TableDeadReckonsShipsAndRelatesToOwnShip)
+{
+	// GIVEN a ship 1852 m north of own ship heading south at 10 kn, reported at t0
+	TargetTable table;
+	ASSERT_EQ(table.init({}), 0);
+	const uint32_t mmsi = 235000001;
+	ASSERT_EQ(table.addAis(position(mmsi, kT0_ns, offset(0, 1852), 10, 180)), 0);
+	// WHEN own ship, stopped at the origin, updates 60 s later
+	const double v_m_s = (double)(float)(10 * kKnot_m_s); // as the report stores it
+	table.update(ownAtOrigin(), kT0_ns + 60 * kSec_ns);
+	const Target *s = table.findShip(mmsi);
+	ASSERT_NE(s, nullptr);
+	// THEN it has come 60 s x 10 kn closer, dead ahead, CPA 0
+	const double north_m = 1852 - 60 * v_m_s;
+	EXPECT_NEAR(s->range_m, north_m, 0.01);
+	EXPECT_NEAR(bearingDiff_deg(s->bearing_deg, 0.0), 0.0, 1e-3);
+	EXPECT_NEAR(s->tcpa_s, north_m / v_m_s, 1e-3);
+	EXPECT_NEAR(s->cpa_m, 0.0, 0.05);
+	EXPECT_NEAR(s->dr_lat_deg, offset(0, north_m).lat_deg, 1e-8);
+	EXPECT_NEAR(s->dr_lon_deg, kLon0_deg, 1e-8);
+	// The reported position itself is kept as reported.
+	EXPECT_NEAR(s->lat_deg, offset(0, 1852).lat_deg, 1e-12);
+}
+
+TEST(NavCpa, TableRangeAndBearingInTheTangentPlane)
+{
+	TargetTable table;
+	ASSERT_EQ(table.init({charted("R", offset(3000, 4000))}), 0);
+	table.update(ownAtOrigin(), kT0_ns);
+	const Target *a = table.findAid(0);
+	EXPECT_NEAR(a->range_m, 5000.0, 0.01);
+	EXPECT_NEAR(a->bearing_deg, std::atan2(3000.0, 4000.0) * 180 / M_PI, 1e-4);
+	// own ship stopped, aid fixed: no relative motion
+	EXPECT_NEAR(a->cpa_m, 5000.0, 0.01);
+	EXPECT_DOUBLE_EQ(a->tcpa_s, 0.0);
+}
+
+TEST(NavCpa, AidIsAStaticPoint)
+{
+	// Own ship north at 5 m/s; aid 1000 m north, 100 m east: passes it 100 m
+	// off in 200 s.
+	TargetTable table;
+	ASSERT_EQ(table.init({charted("S1", offset(100, 1000))}), 0);
+	table.update(ownAtOrigin(5.0, 0.0), kT0_ns);
+	const Target *a = table.findAid(0);
+	EXPECT_NEAR(a->cpa_m, 100.0, 0.01);
+	EXPECT_NEAR(a->tcpa_s, 200.0, 0.01);
+	// and the same aid as AIS-only, reported long ago, does not move
+	TargetTable t2;
+	ASSERT_EQ(t2.init({}), 0);
+	ASSERT_EQ(t2.addAis(aid(992350001, kT0_ns, offset(100, 1000), "S1")), 0);
+	t2.update(ownAtOrigin(5.0, 0.0), kT0_ns + 100 * kSec_ns);
+	EXPECT_NEAR(t2.findAid(0)->cpa_m, 100.0, 0.01);
+	EXPECT_NEAR(t2.findAid(0)->range_m, std::hypot(100.0, 1000.0), 0.01);
+}
+
+TEST(NavCpa, CrossingShipInTheTable)
+{
+	// Own ship east at 6 m/s; ship 3000 m east, 3000 m south, going north at
+	// 6 m/s: relative velocity (-6, 6), collision course, TCPA 500 s.
+	TargetTable table;
+	ASSERT_EQ(table.init({}), 0);
+	const double sog_kn = 6.0 / kKnot_m_s;
+	ASSERT_EQ(table.addAis(position(235000002, kT0_ns, offset(3000, -3000), sog_kn, 0)), 0);
+	table.update(ownAtOrigin(0.0, 6.0), kT0_ns);
+	const Target *s = table.findShip(235000002);
+	EXPECT_NEAR(s->tcpa_s, 500.0, 0.05);
+	EXPECT_NEAR(s->cpa_m, 0.0, 0.5);
+	EXPECT_NEAR(bearingDiff_deg(s->bearing_deg, 135.0), 0.0, 1e-3);
+}
+
+} // namespace
+} // namespace bb::nav

@@ -1,0 +1,239 @@
+// SPDX-License-Identifier: MIT
+// The overlay composer without a GPU: where symbols land (against the camera
+// model and the geometry of the sea), what is not drawn (behind the camera,
+// beyond the horizon, without a pose), labels that never overlap and stay
+// put, the integrity fade and banner, the night palette.
+#include <bb/core/frames.h>
+#include <bb/core/geodesy.h>
+#include <bb/overlay/composer.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace bb;
+using namespace bb::overlay;
+
+namespace {
+
+constexpr double kLat = -25.49, kLon = -48.49, kCamH = 44.2;
+
+// A level camera kCamH above the sea, looking along heading_deg.
+fusion::PoseEstimate pose(double heading_deg, double sigma_deg = 0.05)
+{
+	fusion::PoseEstimate p;
+	p.valid = true;
+	p.has_tilt = true;
+	p.mode = fusion::FusionMode::kAligned;
+	p.heading_deg = heading_deg;
+	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(kLat, kLon);
+	const Eigen::Matrix3d R_n_b = rotationFromEulerZyx({0, 0, deg2rad(heading_deg)});
+	const Eigen::Matrix3d R_s_c = (Eigen::Matrix3d() << 0, 0, 1, -1, 0, 0, 0, -1, 0).finished();
+	p.R_e_s = R_e_n * R_n_b * rotationShipFromBody().transpose();
+	p.R_e_c = p.R_e_s * R_s_c;
+	p.p_e_ec_m = geodeticToEcef({kLat, kLon, kCamH});
+	p.p_e_es_m = p.p_e_ec_m;
+	p.sigma_att_ned_deg = Eigen::Vector3d::Constant(sigma_deg);
+	return p;
+}
+
+Vec2 measure(const std::string &s, float size, bool)
+{
+	int lines = 1, cols = 0, c = 0;
+	for (char ch : s) {
+		if (ch == '\n') {
+			lines++;
+			c = 0;
+		} else if ((ch & 0xc0) != 0x80) {
+			cols = std::max(cols, ++c);
+		}
+	}
+	return {0.55f * size * cols, 1.25f * size * lines};
+}
+
+OverlayTarget aidAt(uint32_t id, double north_m, double east_m, const char *name)
+{
+	OverlayTarget t;
+	t.id = id;
+	t.sources = kFromChart;
+	t.role = TargetRole::kRed;
+	t.name = name;
+	const Eigen::Vector3d p = geodeticToEcef({kLat, kLon, 0}) + rotationEcefFromNed(kLat, kLon) * Eigen::Vector3d(north_m, east_m, 0);
+	const Geodetic g = ecefToGeodetic(p);
+	t.lat_deg = g.lat_deg;
+	t.lon_deg = g.lon_deg;
+	t.height_m = 0;
+	t.size_m = 2.5;
+	t.range_m = std::hypot(north_m, east_m);
+	t.bearing_deg = rad2deg(wrapTwoPi(std::atan2(east_m, north_m)));
+	return t;
+}
+
+const CameraModel kCam(1920, 880, 796.32, 748.41, 961.72, 438.60, {0, 0, 0, 0, 0});
+
+} // namespace
+
+TEST(Composer, TargetBoxIsCentredOnItsProjection)
+{
+	OverlaySettings s;
+	s.grid = s.range_rings = s.trajectory = s.horizon = s.heading_tape = s.state_panel = s.zoom = false;
+	Composer c(kCam, s, measure);
+	FrameInput in;
+	in.pose = pose(0);
+	in.targets = {aidAt(1, 1000, 0, "P1")};
+	DrawList dl;
+	Composer::Stats st;
+	c.compose(in, &dl, &st);
+	EXPECT_EQ(st.targets_drawn, 1);
+	ASSERT_FALSE(dl.lines.empty());
+	// The box's corners average to the projection of the aid: straight
+	// ahead, below the principal point by atan(44.2 m / 1000 m) plus the
+	// sea's curvature (8 cm) seen from above.
+	float u = 0, v = 0;
+	int n = 0;
+	for (const Polyline &l : dl.lines)
+		for (const Vec2 &p : l.points) {
+			u += p.x, v += p.y;
+			n++;
+		}
+	const double v_expect = 438.60 + 748.41 * (kCamH + 1000.0 * 1000.0 / (2 * 6371000.0)) / 1000.0;
+	EXPECT_NEAR(u / n, 961.72, 0.5);
+	EXPECT_NEAR(v / n, v_expect, 0.5);
+	EXPECT_EQ(st.labels, 1);
+}
+
+TEST(Composer, NothingBehindTheCameraOrBeyondTheHorizon)
+{
+	OverlaySettings s;
+	s.state_panel = false;
+	Composer c(kCam, s, measure);
+	FrameInput in;
+	in.pose = pose(0);
+	// Astern, and 40 km ahead (horizon of a 44 m camera: 23.7 km).
+	in.targets = {aidAt(1, -800, 0, "astern"), aidAt(2, 40000, 0, "far")};
+	DrawList dl;
+	Composer::Stats st;
+	c.compose(in, &dl, &st);
+	EXPECT_EQ(st.targets_drawn, 0);
+	for (const Text &t : dl.texts)
+		EXPECT_EQ(t.utf8.find("astern"), std::string::npos);
+}
+
+TEST(Composer, LabelsNeverOverlapAndStayPut)
+{
+	OverlaySettings s;
+	s.grid = s.range_rings = s.trajectory = s.horizon = s.zoom = false;
+	Composer c(kCam, s, measure);
+	FrameInput in;
+	in.pose = pose(0);
+	for (int i = 0; i < 30; i++) // a crowded row of buoys
+		in.targets.push_back(aidAt(10 + i, 1500 + 7 * i, -300 + 20 * i, ("B" + std::to_string(i)).c_str()));
+	DrawList a, b;
+	Composer::Stats st;
+	c.compose(in, &a, &st);
+	std::vector<Box> boxes;
+	for (const Text &t : a.texts) {
+		if (t.anchor != Anchor::kTopLeft)
+			continue; // the panel and the tape's numbers
+		const Vec2 sz = measure(t.utf8, t.size_px, t.bold);
+		boxes.push_back({t.pos.x - t.padding_px, t.pos.y - t.padding_px, t.pos.x + sz.x + t.padding_px,
+				 t.pos.y + sz.y + t.padding_px});
+	}
+	ASSERT_GT(boxes.size(), 5u);
+	for (size_t i = 0; i < boxes.size(); i++)
+		for (size_t j = i + 1; j < boxes.size(); j++)
+			EXPECT_FALSE(boxes[i].overlaps(boxes[j])) << i << " " << j;
+	EXPECT_EQ(st.labels + st.labels_hidden, 30);
+	// The next frame, the ship a little further on: every label keeps its
+	// side of its target (hysteresis).
+	in.pose.p_e_ec_m += rotationEcefFromNed(kLat, kLon) * Eigen::Vector3d(2, 0, 0);
+	c.compose(in, &b, &st);
+	size_t same = 0, n = 0;
+	for (size_t i = 0; i < a.texts.size() && i < b.texts.size(); i++) {
+		if (a.texts[i].anchor != Anchor::kTopLeft || a.texts[i].utf8.substr(0, 3) != b.texts[i].utf8.substr(0, 3))
+			continue;
+		n++;
+		same += std::fabs(a.texts[i].pos.x - b.texts[i].pos.x) < 5 && std::fabs(a.texts[i].pos.y - b.texts[i].pos.y) < 5;
+	}
+	EXPECT_GT(n, 5u);
+	EXPECT_EQ(same, n);
+}
+
+TEST(Composer, UncertainAttitudeFadesAndSaysSo)
+{
+	OverlaySettings s;
+	Composer c(kCam, s, measure);
+	FrameInput in;
+	in.pose = pose(0, 2.5);
+	in.pose.mode = fusion::FusionMode::kDegraded;
+	in.pose.reasons = fusion::kReasonNoImu;
+	in.targets = {aidAt(1, 1000, 0, "P1")};
+	DrawList dl;
+	Composer::Stats st;
+	c.compose(in, &dl, &st);
+	EXPECT_TRUE(st.faded);
+	EXPECT_NE(st.banner.find("ATTITUDE UNCERTAIN"), std::string::npos);
+	EXPECT_NE(st.banner.find("NO IMU"), std::string::npos);
+	for (const Polyline &l : dl.lines)
+		if (l.colour.a > 0.5f)
+			ADD_FAILURE() << "a world-relative line is drawn at full strength";
+	// Without a pose: no world-relative symbol at all.
+	in.pose = fusion::PoseEstimate{};
+	c.compose(in, &dl, &st);
+	EXPECT_FALSE(st.world_symbols);
+	EXPECT_EQ(st.targets_drawn, 0);
+	EXPECT_NE(st.banner.find("NO POSE"), std::string::npos);
+}
+
+TEST(Composer, HorizonAndGridLieOnTheSea)
+{
+	OverlaySettings s;
+	s.highlight = s.range_rings = s.trajectory = s.heading_tape = s.state_panel = false;
+	Composer c(kCam, s, measure);
+	FrameInput in;
+	in.pose = pose(90);
+	DrawList dl;
+	c.compose(in, &dl);
+	// The horizon of a level camera 44.2 m up dips by sqrt(2h/R) = 0.213 deg
+	// (plus nothing else: no refraction): at the image centre column it is
+	// fy * tan(dip) below the principal point.
+	const double dip = std::acos(6371000.0 / (6371000.0 + kCamH));
+	const double v_h = 438.60 + 748.41 * std::tan(dip);
+	bool found = false;
+	for (const Polyline &l : dl.lines)
+		for (const Vec2 &p : l.points)
+			if (std::fabs(p.x - 961.72) < 3 && std::fabs(p.y - v_h) < 1.0)
+				found = true;
+	EXPECT_TRUE(found) << "no horizon point near v = " << v_h;
+	// The grid's centre line (across) 500 m ahead: at the image centre it
+	// is where the sea 500 m ahead projects.
+	const double v_g = 438.60 + 748.41 * (kCamH + 500.0 * 500.0 / (2 * 6371000.0)) / 500.0;
+	found = false;
+	for (const Polyline &l : dl.lines)
+		for (const Vec2 &p : l.points)
+			if (std::fabs(p.x - 961.72) < 2 && std::fabs(p.y - v_g) < 1.0)
+				found = true;
+	EXPECT_TRUE(found) << "no grid line through v = " << v_g;
+}
+
+TEST(Composer, NightPaletteHasNoWhite)
+{
+	OverlaySettings s;
+	s.palette = 2;
+	Composer c(kCam, s, measure);
+	FrameInput in;
+	in.pose = pose(0);
+	in.own.valid = true;
+	in.own.sog_m_s = 6;
+	in.own.cog_deg = 0;
+	in.targets = {aidAt(1, 1000, 0, "P1"), aidAt(2, 900, 200, "P2")};
+	DrawList dl;
+	c.compose(in, &dl);
+	auto white = [](const Rgba &c) { return c.r > 0.8f && c.g > 0.8f && c.b > 0.8f; };
+	for (const Polyline &l : dl.lines)
+		EXPECT_FALSE(white(l.colour));
+	for (const Text &t : dl.texts)
+		EXPECT_FALSE(white(t.colour));
+	for (const Polygon &p : dl.fills)
+		EXPECT_FALSE(white(p.colour));
+}

@@ -1,0 +1,284 @@
+// SPDX-License-Identifier: MIT
+// The pipeline end to end without a GPU: a simulated voyage's recording fed
+// message by message as `replay --out` does, a stub renderer that keeps the
+// draw lists. Checks that inputs reach the filter and the target table,
+// that frames get a pose of their own time, that the overlay registers the
+// charted buoys where the simulator's truth sees them, and that a frame of
+// the wrong size is refused.
+#include <bb/capture/frame_codec.h>
+#include <bb/config/config.h>
+#include <bb/log/channels.h>
+#include <bb/log/mcap_reader.h>
+#include <bb/pipeline/pipeline.h>
+#include <bb/sim/scenario.h>
+#include <bb/sim/simulator.h>
+#include <bb/sim/truth.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <unistd.h>
+
+using namespace bb;
+
+namespace {
+
+class StubRenderer : public pipeline::FrameRenderer
+{
+public:
+	int render(const uint8_t *, int w, int h, const overlay::DrawList &list, std::vector<uint8_t> *out) override
+	{
+		lists.push_back(list);
+		if (out)
+			out->assign((size_t)w * h * 3, 0);
+		return 0;
+	}
+	overlay::Vec2 measure(const std::string &s, float size, bool) override
+	{
+		return {0.55f * size * (float)s.size(), 1.25f * size};
+	}
+	std::vector<overlay::DrawList> lists;
+};
+
+struct Run {
+	std::unique_ptr<pipeline::Pipeline> p;
+	StubRenderer *r = nullptr;
+	std::vector<sim::TruthObject> truth_aids_last; // objects of the last frame
+	uint64_t last_frame_t = 0;
+};
+
+std::string readText(const std::string &path)
+{
+	std::ifstream f(path);
+	std::stringstream ss;
+	ss << f.rdbuf();
+	return ss.str();
+}
+
+
+// A recording's config and its channels as the pipeline's inputs.
+struct Feed {
+	Config cfg;
+	std::map<uint16_t, size_t> serial;
+	uint16_t imu = 0, truth_cam = 0;
+
+	bool open(mcap::Reader &reader)
+	{
+		std::vector<ConfigError> errors;
+		for (const auto &[name, kv] : reader.metadata())
+			if (name == rec::kConfigMetadata && loadConfigString(kv.at("yaml"), "rec", cfg, errors) < 0)
+				return false;
+		for (const auto &[id, ch] : reader.channels()) {
+			const std::string name = ch.topic.substr(ch.topic.rfind('/') + 1);
+			for (size_t i = 0; i < cfg.sensors.serial.size(); i++)
+				if (ch.message_encoding == rec::kSerialEncoding && cfg.sensors.serial[i].name == name)
+					serial[id] = i;
+			if (ch.message_encoding == rec::kImuFifoEncoding)
+				imu = id;
+			if (ch.topic.rfind("/truth/camera/", 0) == 0)
+				truth_cam = id;
+		}
+		return true;
+	}
+	// Sensor messages to the pipeline; false for the others.
+	bool sensor(pipeline::Pipeline &p, const mcap::Message &m)
+	{
+		if (serial.count(m.channel_id))
+			p.serialBytes(serial[m.channel_id], m.data.data(), m.data.size(), m.log_time_ns);
+		else if (imu && m.channel_id == imu)
+			p.imuBurst(m.data.data(), m.data.size(), m.log_time_ns);
+		else
+			return false;
+		return true;
+	}
+};
+
+} // namespace
+
+TEST(Pipeline, SimulatedVoyageThroughTheWholePath)
+{
+	// The sample voyage, 40 s, with its camera (frames, no rendering
+	// needed: the simulator still writes its truth; frames come as blank
+	// frames at the camera's times).
+	const std::string yaml = readText(std::string(BB_SOURCE_DIR) + "/config/scenarios/sample-voyage.yaml");
+	sim::Scenario s;
+	std::vector<ConfigError> errors;
+	ASSERT_EQ(sim::loadScenarioString(yaml, "sample-voyage", s, errors), 0);
+	const std::string out = "/tmp/bb-pipeline-" + std::to_string(getpid()) + ".mcap";
+	sim::SimOptions o;
+	o.out_path = out;
+	o.scenario_text = yaml;
+	o.render = false;
+	o.duration_s = 40;
+	sim::SimStats st;
+	std::ostringstream log;
+	ASSERT_EQ(sim::runSimulation(s, o, &st, log), 0) << log.str();
+
+	mcap::Reader reader;
+	ASSERT_EQ(reader.open(out), 0);
+	Feed feed;
+	ASSERT_TRUE(feed.open(reader));
+	const Config &cfg = feed.cfg;
+	auto stub = std::make_unique<StubRenderer>();
+	StubRenderer *r = stub.get();
+	pipeline::Pipeline p(cfg, std::move(stub));
+	const int w = cfg.installation.camera.image_size_px[0], h = cfg.installation.camera.image_size_px[1];
+	int frames = 0, frames_with_targets = 0;
+	mcap::Message m;
+	while (reader.next(&m) > 0) {
+		if (feed.sensor(p, m))
+			continue;
+		if (m.channel_id == feed.truth_cam) {
+			sim::TruthCamera c;
+			ASSERT_TRUE(sim::unpackTruth(m.data.data(), m.data.size(), 0, &c));
+			ASSERT_EQ(p.blankFrame(c.t_mono_ns, w, h), 0);
+			frames++;
+			if (p.lastOverlay().targets_drawn > 0)
+				frames_with_targets++;
+		} else {
+			p.tick(m.log_time_ns);
+		}
+	}
+	unlink(out.c_str());
+	const pipeline::PipelineStats &ps = p.stats();
+	std::printf("%d frames, %d with targets; %llu IMU, %llu fixes, %llu headings, %llu AIS; %s\n", frames,
+		    frames_with_targets, (unsigned long long)ps.imu_samples, (unsigned long long)ps.gnss_fixes,
+		    (unsigned long long)ps.headings, (unsigned long long)ps.ais_reports, p.statusLine().c_str());
+	EXPECT_EQ(ps.frames_rendered, (uint64_t)frames);
+	EXPECT_EQ(r->lists.size(), (size_t)frames);
+	EXPECT_GT(ps.imu_samples, 7000u);
+	EXPECT_GT(ps.gnss_fixes, 150u);
+	EXPECT_GT(ps.ais_reports, 5u);
+	// Aligned within a few seconds; from then on the buoys are in view.
+	EXPECT_EQ(p.fusion().status().mode, fusion::FusionMode::kAligned) << p.statusLine();
+	EXPECT_GT(frames_with_targets, frames * 3 / 4);
+	EXPECT_LT(ps.frames_without_pose, 80u); // the first seconds, before alignment
+	// Poses come from a filter state at most the delay horizon (+ a read) old.
+	EXPECT_LT(ps.pose_age_ms_max, 450.0);
+}
+
+TEST(Pipeline, FrameOfAnotherSizeIsNotDrawn)
+{
+	Config cfg;
+	auto stub = std::make_unique<StubRenderer>();
+	StubRenderer *r = stub.get();
+	pipeline::Pipeline p(cfg, std::move(stub));
+	std::vector<uint8_t> px(64 * 48 * 3, 100);
+	capture::Frame f{};
+	f.frame.width = 64;
+	f.frame.height = 48;
+	f.frame.stride = 64 * 3;
+	f.frame.fourcc = BB_CAMERA_FOURCC_RGB3;
+	f.frame.bytes = (uint32_t)px.size();
+	f.frame.cpu = px.data();
+	EXPECT_EQ(p.frame(f), 0);
+	EXPECT_EQ(p.stats().frames_undecodable, 1u);
+	EXPECT_TRUE(r->lists.empty());
+}
+
+namespace {
+
+// A short voyage with the heading sensor dead from 30 s to 45 s, through
+// the pipeline at the camera's frame times; returns (t, banner, faded,
+// has pose) per frame.
+struct FrameOut {
+	double t_s;
+	std::string banner;
+	bool faded, pose;
+};
+
+std::vector<FrameOut> headingOutageVoyage(bool imu)
+{
+	std::string yaml = readText(std::string(BB_SOURCE_DIR) + "/config/scenarios/sample-voyage.yaml");
+	sim::Scenario s;
+	std::vector<ConfigError> errors;
+	EXPECT_EQ(sim::loadScenarioString(yaml, "hdg-outage", s, errors), 0);
+	s.heading.outages.push_back({30, 15});
+	s.imu.enabled = imu;
+	const std::string out = "/tmp/bb-pipeline-hdg-" + std::to_string(getpid()) + ".mcap";
+	sim::SimOptions o;
+	o.out_path = out;
+	o.scenario_text = yaml;
+	o.render = false;
+	o.duration_s = 60;
+	sim::SimStats st;
+	std::ostringstream log;
+	EXPECT_EQ(sim::runSimulation(s, o, &st, log), 0) << log.str();
+	mcap::Reader reader;
+	EXPECT_EQ(reader.open(out), 0);
+	Feed feed;
+	EXPECT_TRUE(feed.open(reader));
+	const Config &cfg = feed.cfg;
+	pipeline::Pipeline p(cfg, std::make_unique<StubRenderer>());
+	std::vector<FrameOut> frames;
+	uint64_t t0 = 0;
+	mcap::Message m;
+	while (reader.next(&m) > 0) {
+		if (!t0)
+			t0 = m.log_time_ns;
+		if (feed.sensor(p, m))
+			continue;
+		if (m.channel_id == feed.truth_cam) {
+			sim::TruthCamera c;
+			sim::unpackTruth(m.data.data(), m.data.size(), 0, &c);
+			p.tick(c.t_mono_ns);
+			p.blankFrame(c.t_mono_ns, cfg.installation.camera.image_size_px[0], cfg.installation.camera.image_size_px[1]);
+			const auto &ov = p.lastOverlay();
+			frames.push_back({(double)(c.t_mono_ns - 1000000000000ULL) * 1e-9, ov.banner, ov.faded, ov.world_symbols});
+		} else {
+			p.tick(m.log_time_ns);
+		}
+	}
+	unlink(out.c_str());
+	return frames;
+}
+
+} // namespace
+
+// The issue: on heading loss the banner appears within 1 s, and the
+// overlay recovers when the heading returns. With an IMU the attitude stays
+// good (the gyros hold the heading): the banner says HEADING LOST, the
+// symbols stay. Without one there is no azimuth at all: no pose, no symbol.
+TEST(PipelineIntegrity, HeadingLossWithAnImuSaysSoWithinASecond)
+{
+	const std::vector<FrameOut> f = headingOutageVoyage(true);
+	ASSERT_GT(f.size(), 500u);
+	double first = -1, back = -1;
+	for (const FrameOut &x : f) {
+		const bool lost = x.banner.find("HEADING LOST") != std::string::npos;
+		if (lost && first < 0 && x.t_s > 29)
+			first = x.t_s;
+		if (!lost && first > 0 && back < 0 && x.t_s > 45)
+			back = x.t_s;
+		if (x.t_s > 20 && x.t_s < 60)
+			EXPECT_TRUE(x.pose) << x.t_s;
+	}
+	std::printf("with IMU: HEADING LOST from %.2f s (outage at 30 s), cleared at %.2f s (heading back at 45 s)\n", first,
+		    back);
+	EXPECT_GT(first, 30.0);
+	EXPECT_LE(first, 31.0);
+	EXPECT_GT(back, 45.0);
+	EXPECT_LE(back, 46.0);
+}
+
+TEST(PipelineIntegrity, HeadingLossWithoutAnImuTakesTheOverlayOff)
+{
+	const std::vector<FrameOut> f = headingOutageVoyage(false);
+	double off = -1, on = -1;
+	for (const FrameOut &x : f) {
+		if (x.t_s > 20 && x.t_s < 29)
+			EXPECT_TRUE(x.pose && x.faded) << x.t_s; // no tilt without an IMU: faded, but there
+		if (!x.pose && off < 0 && x.t_s > 29)
+			off = x.t_s;
+		if (x.pose && off > 0 && on < 0)
+			on = x.t_s;
+	}
+	std::printf("without IMU: overlay off from %.2f s, back at %.2f s\n", off, on);
+	EXPECT_GT(off, 30.0);
+	EXPECT_LE(off, 31.0);
+	EXPECT_GT(on, 45.0);
+	EXPECT_LE(on, 46.0);
+}
