@@ -9,6 +9,7 @@
 #include "gl_frame_renderer.h"
 #include "load_config.h"
 #include "run_inputs.h"
+#include "run_recorder.h"
 
 #include <bb/capture/frame_codec.h>
 #include <bb/config/config.h>
@@ -42,7 +43,8 @@ const char kUsage[] =
 	"  --duration S    stop after S seconds (tests); default: until SIGINT/SIGTERM\n"
 	"  --display D     instead of outputs.display.backend\n"
 	"  --out DIR       also write DIR/run.mp4 and a still every 10 s\n"
-	"SIGHUP reloads the configuration file (a bad file is rejected, the old one stays).\n";
+	"SIGHUP reloads the configuration file (a bad file is rejected, the old one stays);\n"
+	"SIGUSR1 switches the palette day -> dusk -> night -> day.\n";
 
 std::atomic<int> g_signal{0};
 
@@ -121,8 +123,11 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 		video->setFps(cfg->sensors.camera.fps_hz);
 		p.addSink(video.get());
 	}
+	RunRecorder recording;
+	recording.open(*cfg, o.config_path, std::cerr);
 	RunInputs inputs(*cfg, o.config_path, std::cerr);
 	inputs.start();
+	int palette = (int)cfg->overlays.palette;
 
 	const double fps = cfg->sensors.camera.fps_hz;
 	const uint64_t frame_ns = (uint64_t)(1e9 / fps);
@@ -135,6 +140,11 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 		const int sig = g_signal.exchange(0);
 		if (sig == SIGINT || sig == SIGTERM)
 			break;
+		if (sig == SIGUSR1) { // the bridge's light changed: day -> dusk -> night -> day
+			palette = (palette + 1) % 3;
+			p.setPalette(palette);
+			std::fprintf(stderr, "run: palette %s\n", palette == 0 ? "day" : palette == 1 ? "dusk" : "night");
+		}
 		if (sig == SIGHUP) {
 			Config fresh;
 			std::fprintf(stderr, "run: SIGHUP: reloading %s\n", o.config_path.c_str());
@@ -149,6 +159,7 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 		if (t_end_ns && now >= t_end_ns)
 			break;
 		for (InputItem &it : inputs.take(10)) {
+			recording.item(it);
 			switch (it.kind) {
 			case InputItem::kSerial:
 				p.serialBytes(it.port, it.bytes.data(), it.bytes.size(), it.t_ns);
@@ -163,6 +174,7 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 		}
 		int ret = 0;
 		if (inputs.takeFrame(&frame)) {
+			recording.frame(frame);
 			ret = p.frame(frame.frame);
 			const double ms = (double)(bb_time_monotonic_ns() - frame.frame.frame.hdr.t_meas_ns) * 1e-6;
 			latency_ms_max = std::max(latency_ms_max, ms);
@@ -183,6 +195,7 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 		}
 		if (ret < 0)
 			std::fprintf(stderr, "run: frame: %s\n", bb_strerror(ret));
+		recording.tick(bb_time_monotonic_ns());
 		if (bb_time_monotonic_ns() >= next_status) {
 			const InputCounters c = inputs.counters();
 			std::fprintf(stderr, "run: %s | capture to present: mean %.0f ms, max %.0f ms | camera %llu frames, "
@@ -194,8 +207,16 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 		}
 	}
 	inputs.stop();
+	for (InputItem &it : inputs.take(0)) // what the threads queued as they stopped
+		recording.item(it);
 	if (video)
 		video->close();
+	if (recording.active()) {
+		const uint64_t n = recording.messages();
+		const int rc = recording.close();
+		std::fprintf(stderr, "run: recording %s: %llu messages%s\n", recording.path().c_str(), (unsigned long long)n,
+			     rc < 0 ? " (close failed)" : "");
+	}
 	const InputCounters c = inputs.counters();
 	std::printf("run: %s\n", p.statusLine().c_str());
 	std::printf("run: %llu pictures, capture to present mean %.1f ms, max %.1f ms; camera frames %llu, dropped %llu\n",
@@ -251,6 +272,7 @@ int cmdRun(int argc, char **argv)
 	sigaction(SIGINT, &sa, nullptr);
 	sigaction(SIGTERM, &sa, nullptr);
 	sigaction(SIGHUP, &sa, nullptr);
+	sigaction(SIGUSR1, &sa, nullptr);
 	const uint64_t t_end = o.duration_s > 0 ? bb_time_monotonic_ns() + (uint64_t)(o.duration_s * 1e9) : 0;
 	int ret;
 	while ((ret = runOnce(&cfg, o, t_end)) == 1)

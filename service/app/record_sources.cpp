@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "record_sources.h"
+#include "recording_setup.h"
 
 #include <bb/capture/source_factory.h>
 #include <bb/config/config.h>
@@ -51,14 +52,7 @@ int ImuRecorder::setup(const Config &cfg, const RecordOptions &opts, mcap::Write
 		configured_ = false;
 		return 0;
 	}
-	const int ret = w.addChannel(rec::imuTopic("imu0"), rec::kImuFifoEncoding, 0,
-				     {{"chip", enumName(c.chip)},
-				      {"odr_hz", std::to_string(c.odr_hz)},
-				      {"accel_range_g", std::to_string(c.accel_range_g)},
-				      {"gyro_range_dps", std::to_string(c.gyro_range_dps)},
-				      {"device", path_},
-				      {"address", std::to_string(c.address)},
-				      {"packet", "3"}});
+	const int ret = addImuChannel(w, c);
 	if (ret < 0)
 		return ret;
 	channel_ = (uint16_t)ret;
@@ -145,11 +139,7 @@ int CameraRecorder::setup(const Config &cfg, const RecordOptions &opts, mcap::Wr
 		log << "record: camera: sensors.camera.record_format is off; frames are not recorded\n";
 		return 0;
 	}
-	const int ret = w.addChannel(rec::cameraTopic("cam0"), rec::kFrameEncoding, 0,
-				     {{"backend", enumName(cfg_.backend)},
-				      {"device", cfg_.device},
-				      {"record_format", enumName(cfg_.record_format)},
-				      {"jpeg_quality", std::to_string(cfg_.record_jpeg_quality)}});
+	const int ret = addCameraChannel(w, cfg_);
 	if (ret < 0)
 		return ret;
 	channel_ = (uint16_t)ret;

@@ -2,6 +2,7 @@
 #include "recorder.h"
 #include "cli.h"
 #include "record_sources.h"
+#include "recording_setup.h"
 #include "serial_input.h"
 
 #include <bb/config/config.h>
@@ -30,19 +31,6 @@ struct UdpInput {
 	PortStats stats;
 };
 
-mcap::Compression compressionOf(Compression c)
-{
-	switch (c) {
-	case Compression::kLz4:
-		return mcap::Compression::Lz4;
-	case Compression::kNone:
-		return mcap::Compression::None;
-	case Compression::kZstd:
-	default:
-		return mcap::Compression::Zstd;
-	}
-}
-
 } // namespace
 
 std::string resolveDevicePath(const std::string &device, const std::string &config_path)
@@ -58,26 +46,13 @@ std::string resolveDevicePath(const std::string &device, const std::string &conf
 int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<bool> *stop,
 		RecordResult *result, std::ostream &log)
 {
-	mcap::WriterOptions wopts;
-	wopts.library = versionString();
-	wopts.compression = compressionOf(cfg.outputs.recording.compression);
-	wopts.chunk_duration_ns = (uint64_t)cfg.outputs.recording.chunk_duration_ms * BB_NS_PER_MS;
 	mcap::Writer writer;
-	int ret = writer.open(opts.out_path, wopts);
+	int ret = writer.open(opts.out_path, recordingWriterOptions(cfg));
 	if (ret < 0) {
 		log << "record: cannot create " << opts.out_path << ": " << bb_strerror(ret) << "\n";
 		return ret;
 	}
-
-	bb_clock_pair clocks;
-	bb_time_clock_pair(&clocks);
-	writer.addMetadata(rec::kSessionMetadata,
-			   {{"bridgebox_version", versionString()},
-			    {"clock_mono_ns", std::to_string(clocks.t_mono_ns)},
-			    {"clock_utc_ns", std::to_string(clocks.t_utc_ns)},
-			    {"clock_uncertainty_ns", std::to_string(clocks.uncertainty_ns)}});
-	writer.addMetadata(rec::kConfigMetadata,
-			   {{"path", opts.config_path}, {"yaml", configToYaml(cfg)}});
+	addRecordingMetadata(writer, cfg, opts.config_path);
 
 	struct Port {
 		std::unique_ptr<SerialInput> in;
@@ -87,14 +62,7 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 	for (const SerialPortConfig &c : cfg.sensors.serial) {
 		Port p;
 		p.in = std::make_unique<SerialInput>(c, resolveDevicePath(c.device, opts.config_path), opts.reopen_interval_ns);
-		ret = writer.addChannel(rec::serialTopic(c.name), rec::kSerialEncoding, 0,
-					{{"device", c.device},
-					 {"baud_bd", std::to_string(c.baud_bd)},
-					 {"data_bits", std::to_string(c.data_bits)},
-					 {"parity", enumName(c.parity)},
-					 {"stop_bits", std::to_string(c.stop_bits)},
-					 {"role", enumName(c.role)},
-					 {"latency_ms", std::to_string(c.latency_ms)}});
+		ret = addSerialChannel(writer, c);
 		if (ret < 0) {
 			log << "record: cannot add channel for " << c.name << ": " << bb_strerror(ret) << "\n";
 			return ret;
@@ -107,11 +75,7 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 		UdpInput u;
 		u.cfg = c;
 		u.stats.name = c.name;
-		ret = writer.addChannel(rec::udpTopic(c.name), rec::kUdpEncoding, 0,
-					{{"bind_address", c.bind_address},
-					 {"port", std::to_string(c.port)},
-					 {"role", enumName(c.role)},
-					 {"latency_ms", std::to_string(c.latency_ms)}});
+		ret = addUdpChannel(writer, c);
 		if (ret < 0)
 			return ret;
 		u.channel = static_cast<uint16_t>(ret);

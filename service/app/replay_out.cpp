@@ -132,7 +132,7 @@ int replayToOutput(mcap::Reader &reader, const std::string &path, const ReplayOu
 		}
 	}
 	const uint64_t wall0 = bb_time_monotonic_ns();
-	double frame_ms_sum = 0, frame_ms_max = 0;
+	double frame_ms_sum = 0, frame_ms_max = 0, e2e_ms_sum = 0, e2e_ms_max = 0;
 	uint64_t frames = 0;
 	mcap::Message m;
 	int r;
@@ -166,6 +166,11 @@ int replayToOutput(mcap::Reader &reader, const std::string &path, const ReplayOu
 			const double ms = (double)(bb_time_monotonic_ns() - t0) * 1e-6;
 			frame_ms_sum += ms;
 			frame_ms_max = std::max(frame_ms_max, ms);
+			// Capture to present: exposure midpoint to the buffer's arrival
+			// (recorded), plus what this machine took to draw it.
+			const double e2e = (double)(m.publish_time_ns - f.frame.hdr.t_meas_ns) * 1e-6 + ms;
+			e2e_ms_sum += e2e;
+			e2e_ms_max = std::max(e2e_ms_max, e2e);
 			frames++;
 			break;
 		}
@@ -196,6 +201,10 @@ int replayToOutput(mcap::Reader &reader, const std::string &path, const ReplayOu
 	std::snprintf(b, sizeof b, "processing per frame (decode, pose, compose, render, read back, encode): mean %.1f ms, "
 				   "max %.1f ms; %.1f s of wall time\n",
 		      frames ? frame_ms_sum / frames : 0.0, frame_ms_max, wall_s);
+	sum << b;
+	std::snprintf(b, sizeof b, "capture to present (exposure midpoint -> picture ready, the recorded arrival plus "
+				   "this machine's processing): mean %.1f ms, max %.1f ms\n",
+		      frames ? e2e_ms_sum / frames : 0.0, e2e_ms_max);
 	sum << b << "banners (frames):\n";
 	for (const auto &[text, n] : st.banners)
 		sum << "  " << n << "  " << text << "\n";

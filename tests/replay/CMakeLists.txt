@@ -79,3 +79,7 @@ set_tests_properties(run_file_sources PROPERTIES LABELS "replay;gl" TIMEOUT 120)
 if(CMAKE_CROSSCOMPILING)
   set_tests_properties(run_file_sources PROPERTIES DISABLED TRUE)
 endif()
+add_test(NAME run_records
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_records.sh "${BB_EMULATOR_STR} $<TARGET_FILE:bridgebox>"
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/run_records)
+set_tests_properties(run_records PROPERTIES LABELS "replay" TIMEOUT 120 PASS_REGULAR_EXPRESSION "^ok")
