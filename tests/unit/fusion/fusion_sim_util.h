@@ -63,11 +63,14 @@ inline std::string voyageYaml(const VoyageSpec &v)
 	return y.str();
 }
 
-inline app::FusionReplayResult runVoyageYaml(const std::string &yaml, const std::string &name)
+// seed >= 0 replaces the scenario's seed (another noise realisation).
+inline app::FusionReplayResult runVoyageYaml(const std::string &yaml, const std::string &name, int seed = -1)
 {
 	sim::Scenario s;
 	std::vector<ConfigError> errors;
 	EXPECT_EQ(sim::loadScenarioString(yaml, name, s, errors), 0) << (errors.empty() ? "" : errors[0].format());
+	if (seed >= 0)
+		s.seed = (uint64_t)seed;
 	const std::string out = (::testing::TempDir().empty() ? std::string("/tmp/") : ::testing::TempDir()) +
 				"bb-fusion-" + name + "-" + std::to_string(getpid()) + ".mcap";
 	sim::SimOptions o;
