@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "record_sources.h"
+#include "imu_polling.h"
 #include "recording_setup.h"
 
 #include <bb/capture/source_factory.h>
@@ -14,14 +15,6 @@
 
 namespace bb::app {
 
-namespace {
-
-// The FIFO is read every 10 ms plus up to 5 ms at random: a read period in
-// step with the samples would hide the phase between the chip's clock and
-// the reads from the timestamper (docs/IMU.md, "the phase-locked limit").
-constexpr uint64_t kImuPollNs = 10 * BB_NS_PER_MS, kImuDitherNs = 5 * BB_NS_PER_MS;
-
-} // namespace
 
 ImuRecorder::~ImuRecorder()
 {
@@ -40,11 +33,7 @@ int ImuRecorder::setup(const Config &cfg, const RecordOptions &opts, mcap::Write
 	path_ = "/dev/i2c-" + std::to_string(c.i2c_bus);
 	address_ = (uint8_t)c.address;
 	chip_ = bb_imu_chip_find(enumName(c.chip));
-	bb_imu_params_default(&params_);
-	params_.cfg.odr_hz = c.odr_hz;
-	params_.cfg.accel_range_g = c.accel_range_g;
-	params_.cfg.gyro_range_dps = c.gyro_range_dps;
-	params_.fail_timeout_ns = (uint64_t)c.failed_after_ms * BB_NS_PER_MS;
+	params_ = imuParamsFromConfig(c);
 	samples_.resize(BB_IMU_MAX_BURST_SAMPLES);
 	burst_ = std::make_unique<bb_imu_burst>();
 	if (!chip_) {
@@ -107,8 +96,7 @@ int ImuRecorder::step(uint64_t now_ns, mcap::Writer &w, RecordResult *r, std::os
 	}
 	if (n > 0)
 		r->imu.samples += (uint64_t)n;
-	dither_ = dither_ * 6364136223846793005ULL + 1442695040888963407ULL;
-	next_ns_ = std::max(bb_imu_next_poll_ns(imu_), now_ns + kImuPollNs + (dither_ >> 33) % kImuDitherNs);
+	next_ns_ = schedule_.next(imu_, now_ns);
 	return 0;
 }
 

@@ -5,6 +5,7 @@
 // missing or fails, without stopping the other inputs.
 #pragma once
 
+#include "imu_polling.h"
 #include "recorder.h"
 
 #include <bb/capture/frame_codec.h>
@@ -44,7 +45,7 @@ private:
 	bb_imu *imu_ = nullptr;
 	uint16_t channel_ = 0;
 	uint64_t next_ns_ = 0;
-	uint64_t dither_ = 0x9e3779b97f4a7c15ULL;
+	ImuPollSchedule schedule_;
 	int last_state_ = -1;
 	uint64_t open_failures_ = 0;
 	std::vector<bb_imu_sample> samples_;

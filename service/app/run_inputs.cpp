@@ -2,6 +2,7 @@
 #include "run_inputs.h"
 
 #include "recorder.h"
+#include "imu_polling.h"
 #include "serial_input.h"
 
 #include <bb/capture/source_factory.h>
@@ -159,17 +160,12 @@ void RunInputs::imuThread()
 	const ImuConfig &c = cfg_.sensors.imu;
 	const std::string path = "/dev/i2c-" + std::to_string(c.i2c_bus);
 	const bb_imu_chip *chip = bb_imu_chip_find(enumName(c.chip));
-	bb_imu_params p;
-	bb_imu_params_default(&p);
-	p.cfg.odr_hz = c.odr_hz;
-	p.cfg.accel_range_g = c.accel_range_g;
-	p.cfg.gyro_range_dps = c.gyro_range_dps;
-	p.fail_timeout_ns = (uint64_t)c.failed_after_ms * BB_NS_PER_MS;
+	const bb_imu_params p = imuParamsFromConfig(c);
 	bb_i2c_bus bus{};
 	bb_imu *imu = nullptr;
 	std::vector<bb_imu_sample> samples(BB_IMU_MAX_BURST_SAMPLES);
 	auto burst = std::make_unique<bb_imu_burst>();
-	uint64_t dither = 0x2545f4914f6cdd1dULL;
+	ImuPollSchedule schedule(0x2545f4914f6cdd1dULL);
 	bool warned = false;
 	while (!stop_) {
 		if (!imu) {
@@ -187,9 +183,7 @@ void RunInputs::imuThread()
 		bb_imu_poll(imu, now, samples.data(), samples.size(), burst.get());
 		if (burst->len)
 			push({InputItem::kImu, 0, burst->t_read_ns, std::vector<uint8_t>(burst->bytes, burst->bytes + burst->len)});
-		// Dithered poll period (docs/IMU.md): 10 ms + 0..5 ms.
-		dither = dither * 6364136223846793005ULL + 1442695040888963407ULL;
-		const uint64_t next = std::max<uint64_t>(bb_imu_next_poll_ns(imu), now + 10 * BB_NS_PER_MS + (dither >> 33) % (5 * BB_NS_PER_MS));
+		const uint64_t next = schedule.next(imu, now);
 		const uint64_t t = bb_time_monotonic_ns();
 		if (next > t)
 			sleepNs(next - t);

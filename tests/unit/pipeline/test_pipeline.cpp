@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <unistd.h>
@@ -58,6 +59,28 @@ std::string readText(const std::string &path)
 	return ss.str();
 }
 
+
+// The sample voyage for duration_s, changed by `edit`, without frames
+// (the simulator still writes its camera truth) into a temporary file.
+std::string simulateSampleVoyage(const char *name, double duration_s, const std::function<void(sim::Scenario &)> &edit)
+{
+	const std::string yaml = readText(std::string(BB_SOURCE_DIR) + "/config/scenarios/sample-voyage.yaml");
+	sim::Scenario s;
+	std::vector<ConfigError> errors;
+	EXPECT_EQ(sim::loadScenarioString(yaml, name, s, errors), 0);
+	if (edit)
+		edit(s);
+	const std::string out = "/tmp/bb-pipeline-" + std::string(name) + "-" + std::to_string(getpid()) + ".mcap";
+	sim::SimOptions o;
+	o.out_path = out;
+	o.scenario_text = yaml;
+	o.render = false;
+	o.duration_s = duration_s;
+	sim::SimStats st;
+	std::ostringstream log;
+	EXPECT_EQ(sim::runSimulation(s, o, &st, log), 0) << log.str();
+	return out;
+}
 
 // A recording's config and its channels as the pipeline's inputs.
 struct Feed {
@@ -103,20 +126,7 @@ TEST(Pipeline, SimulatedVoyageThroughTheWholePath)
 	// The sample voyage, 40 s, with its camera (frames, no rendering
 	// needed: the simulator still writes its truth; frames come as blank
 	// frames at the camera's times).
-	const std::string yaml = readText(std::string(BB_SOURCE_DIR) + "/config/scenarios/sample-voyage.yaml");
-	sim::Scenario s;
-	std::vector<ConfigError> errors;
-	ASSERT_EQ(sim::loadScenarioString(yaml, "sample-voyage", s, errors), 0);
-	const std::string out = "/tmp/bb-pipeline-" + std::to_string(getpid()) + ".mcap";
-	sim::SimOptions o;
-	o.out_path = out;
-	o.scenario_text = yaml;
-	o.render = false;
-	o.duration_s = 40;
-	sim::SimStats st;
-	std::ostringstream log;
-	ASSERT_EQ(sim::runSimulation(s, o, &st, log), 0) << log.str();
-
+	const std::string out = simulateSampleVoyage("voyage", 40, {});
 	mcap::Reader reader;
 	ASSERT_EQ(reader.open(out), 0);
 	Feed feed;
@@ -192,21 +202,10 @@ struct FrameOut {
 
 std::vector<FrameOut> headingOutageVoyage(bool imu)
 {
-	std::string yaml = readText(std::string(BB_SOURCE_DIR) + "/config/scenarios/sample-voyage.yaml");
-	sim::Scenario s;
-	std::vector<ConfigError> errors;
-	EXPECT_EQ(sim::loadScenarioString(yaml, "hdg-outage", s, errors), 0);
-	s.heading.outages.push_back({30, 15});
-	s.imu.enabled = imu;
-	const std::string out = "/tmp/bb-pipeline-hdg-" + std::to_string(getpid()) + ".mcap";
-	sim::SimOptions o;
-	o.out_path = out;
-	o.scenario_text = yaml;
-	o.render = false;
-	o.duration_s = 60;
-	sim::SimStats st;
-	std::ostringstream log;
-	EXPECT_EQ(sim::runSimulation(s, o, &st, log), 0) << log.str();
+	const std::string out = simulateSampleVoyage("hdg-outage", 60, [imu](sim::Scenario &s) {
+		s.heading.outages.push_back({30, 15});
+		s.imu.enabled = imu;
+	});
 	mcap::Reader reader;
 	EXPECT_EQ(reader.open(out), 0);
 	Feed feed;
@@ -222,8 +221,9 @@ std::vector<FrameOut> headingOutageVoyage(bool imu)
 		if (feed.sensor(p, m))
 			continue;
 		if (m.channel_id == feed.truth_cam) {
-			sim::TruthCamera c;
-			sim::unpackTruth(m.data.data(), m.data.size(), 0, &c);
+			sim::TruthCamera c{};
+			if (!sim::unpackTruth(m.data.data(), m.data.size(), 0, &c))
+				continue;
 			p.tick(c.t_mono_ns);
 			p.blankFrame(c.t_mono_ns, cfg.installation.camera.image_size_px[0], cfg.installation.camera.image_size_px[1]);
 			const auto &ov = p.lastOverlay();
@@ -253,8 +253,9 @@ TEST(PipelineIntegrity, HeadingLossWithAnImuSaysSoWithinASecond)
 			first = x.t_s;
 		if (!lost && first > 0 && back < 0 && x.t_s > 45)
 			back = x.t_s;
-		if (x.t_s > 20 && x.t_s < 60)
+		if (x.t_s > 20 && x.t_s < 60) {
 			EXPECT_TRUE(x.pose) << x.t_s;
+		}
 	}
 	std::printf("with IMU: HEADING LOST from %.2f s (outage at 30 s), cleared at %.2f s (heading back at 45 s)\n", first,
 		    back);
@@ -269,8 +270,9 @@ TEST(PipelineIntegrity, HeadingLossWithoutAnImuTakesTheOverlayOff)
 	const std::vector<FrameOut> f = headingOutageVoyage(false);
 	double off = -1, on = -1;
 	for (const FrameOut &x : f) {
-		if (x.t_s > 20 && x.t_s < 29)
+		if (x.t_s > 20 && x.t_s < 29) {
 			EXPECT_TRUE(x.pose && x.faded) << x.t_s; // no tilt without an IMU: faded, but there
+		}
 		if (!x.pose && off < 0 && x.t_s > 29)
 			off = x.t_s;
 		if (x.pose && off > 0 && on < 0)
