@@ -6,6 +6,7 @@
 //   schema ID NAME ENCODING HEX                                (by id)
 //   channel ID SCHEMA_ID TOPIC ENCODING [KEY=VALUE ...]        (by id, keys sorted)
 //   metadata NAME [KEY=VALUE ...]                              (file order)
+//   damage DESCRIPTION                                         (file order; damaged files only)
 //   end messages=N truncated=0|1 crc_errors=N decode_errors=N undecodable=N
 // Exit status: 0, or 1 when open() or next() failed.
 #include <bb/err.h>
@@ -66,6 +67,8 @@ int main(int argc, char **argv)
 			    pairs(c.metadata).c_str());
 	for (const auto &[name, kv] : r.metadata())
 		std::printf("metadata %s%s\n", name.c_str(), pairs(kv).c_str());
+	for (const Damage &d : r.damage())
+		std::printf("damage %s\n", describeDamage(d).c_str());
 	const ReaderStats &st = r.stats();
 	std::printf("end messages=%llu truncated=%d crc_errors=%llu decode_errors=%llu undecodable=%llu\n",
 		    (unsigned long long)st.messages, r.truncated() ? 1 : 0, (unsigned long long)st.crc_errors,

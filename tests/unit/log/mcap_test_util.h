@@ -27,8 +27,12 @@ inline std::string readFile(const std::string &path)
 	return std::string(std::istreambuf_iterator<char>(f), {});
 }
 
+// A new file each time: rewriting an existing one through O_TRUNC makes
+// ext4 (auto_da_alloc) flush it on close, which turns a sweep over thousands
+// of cuts from seconds into minutes.
 inline void writeFile(const std::string &path, const std::string &bytes, size_t n)
 {
+	::unlink(path.c_str());
 	std::ofstream f(path, std::ios::binary | std::ios::trunc);
 	f.write(bytes.data(), static_cast<std::streamsize>(n));
 }

@@ -117,12 +117,18 @@ TEST(Corruption, FlippedByteInTheSummaryIsIgnoredWithItsCrc)
 	Reader reader;
 	ASSERT_EQ(reader.open(path), 0);
 	EXPECT_EQ(reader.stats().summary_crc_errors, 1u);
-	EXPECT_TRUE(reader.channels().empty()); // summary not trusted...
+	EXPECT_FALSE(reader.hasSummary()); // summary not trusted...
+	EXPECT_EQ(reader.expectedMessages(), -1);
+	// ...but open() hops over the data section for the definitions
+	EXPECT_EQ(reader.channels().size(), 1u);
+	ASSERT_FALSE(reader.damage().empty());
+	EXPECT_NE(reader.damage().back().reason.find("summary CRC"), std::string::npos);
 	std::vector<Message> got;
 	ASSERT_EQ(readAll(reader, path, &got), 0);
-	EXPECT_EQ(got.size(), written.size()); // ...but the data section has it all
+	EXPECT_EQ(got.size(), written.size()); // ...and the data section has it all
 	EXPECT_EQ(reader.channels().size(), 1u);
 	EXPECT_EQ(reader.stats().data_crc_errors, 0u);
+	EXPECT_TRUE(reader.damaged());
 	::unlink(path.c_str());
 }
 
@@ -239,18 +245,44 @@ TEST(Corruption, HugeDeclaredLengthsAreNotAllocated)
 		EXPECT_TRUE(reader.schemas().empty());
 	}
 	// A record that claims 300 MiB and the (sparse) file really is that long:
-	// over kMaxRecordBytes, so a hard -EBADMSG instead of a 300 MiB read.
+	// over kMaxRecordBytes, so never read; the reader resynchronises on the
+	// chunk 1 MiB further on, and the zeros after it are a garbage tail.
 	{
+		const std::string src = tempPath("huge_chunk");
+		Writer w;
+		WriterOptions o;
+		o.compression = Compression::None;
+		ASSERT_EQ(w.open(src, o), 0);
+		ASSERT_EQ(w.addChannel("/a", "raw", 0, {}), 1);
+		ASSERT_EQ(w.write(1, 5, 6, "chunked", 7), 0);
+		ASSERT_EQ(w.close(), 0);
+		const ChunkInfo ci = w.chunks().at(0);
+		const std::string chunk = readFile(src).substr(ci.offset, ci.length + ci.message_index_length);
+		::unlink(src.c_str());
+
 		Builder b;
 		b.message(1, "first");
+		const size_t bad = b.b.size();
 		b.le(static_cast<uint8_t>(Opcode::Message), 1);
 		b.le(300ull << 20, 8);
+		b.b.resize(bad + (1 << 20), '\0');
+		b.b += chunk;
 		writeFile(path, b.b, b.b.size());
-		ASSERT_EQ(::truncate(path.c_str(), static_cast<off_t>(b.b.size() + (300ull << 20))), 0);
+		ASSERT_EQ(::truncate(path.c_str(), static_cast<off_t>(bad + (301ull << 20))), 0);
 		ASSERT_EQ(reader.open(path), 0);
-		EXPECT_EQ(reader.next(&m), 1);
-		EXPECT_EQ(reader.next(&m), -EBADMSG);
-		EXPECT_EQ(reader.next(&m), -EBADMSG); // sticky
+		ASSERT_EQ(reader.next(&m), 1);
+		EXPECT_EQ(m.data.size(), 5u);
+		ASSERT_EQ(reader.next(&m), 1);
+		EXPECT_EQ(std::string(m.data.begin(), m.data.end()), "chunked");
+		EXPECT_EQ(reader.next(&m), 0);
+		EXPECT_EQ(reader.next(&m), 0);
+		EXPECT_EQ(reader.stats().resyncs, 1u);
+		EXPECT_EQ(reader.stats().bytes_skipped, 1u << 20);
+		EXPECT_TRUE(reader.truncated());
+		ASSERT_EQ(reader.damage().size(), 2u);
+		EXPECT_EQ(reader.damage()[0].offset, bad);
+		EXPECT_EQ(reader.damage()[0].bytes, 1u << 20);
+		EXPECT_EQ(reader.damage()[1].offset, bad + (1 << 20) + chunk.size());
 	}
 	// The same for the Header itself: not an MCAP file we can read.
 	{
