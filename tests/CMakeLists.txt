@@ -1,13 +1,20 @@
 # SPDX-License-Identifier: MIT
 find_package(GTest REQUIRED)
 
+# main() of every test executable: gtest_main's, but exit 77 when a test was
+# skipped and none failed (GTEST_SKIP() exits 0 under gtest_main, and CTest
+# counted the skip as a pass). An object library, so main() is always linked.
+add_library(bb_gtest_main OBJECT unit/common/gtest_main_skip.cpp)
+target_link_libraries(bb_gtest_main PUBLIC GTest::gtest PRIVATE bb_build_flags)
+
 # bb_add_gtest(NAME SOURCES... LIBS... [LABELS...])
 # One executable per test file; CTest runs it (under QEMU when cross-built,
-# through CMAKE_CROSSCOMPILING_EMULATOR). Exit code 77 means skipped.
+# through CMAKE_CROSSCOMPILING_EMULATOR). Exit code 77 means skipped: at
+# least one test called GTEST_SKIP() and none failed (bb_gtest_main).
 function(bb_add_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main bb_build_flags)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest bb_gtest_main bb_build_flags)
   target_compile_definitions(${name} PRIVATE
     BB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BB_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"

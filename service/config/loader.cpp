@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The module edge: yaml-cpp is called, and its exceptions caught, only here
-// and below. Order of checks: YAML syntax, document shape, version, every
-// key (binder, read mode), then cross-field rules when the keys were clean.
+// and below. Order of checks: control bytes, YAML syntax, document shape,
+// version, every key (binder, read mode), then cross-field rules when the
+// keys were clean.
 #include "bind.h"
 #include "binder_read.h"
 #include "cross_checks.h"
@@ -28,6 +29,9 @@ namespace bb {
 namespace {
 
 constexpr off_t kMaxFileSize = 1 << 20;
+// Control bytes listed one by one before the rest are summed up: a binary
+// file given by mistake would otherwise print a line per byte.
+constexpr std::size_t kMaxControlErrors = 10;
 
 void add(std::vector<ConfigError> &errors, const std::string &file, cfg::Pos p, std::string path, std::string reason)
 {
@@ -66,9 +70,41 @@ std::string describeChar(const std::string &text, int pos)
 	return buf;
 }
 
+// yaml-cpp would decode UTF-16 and UTF-32 (every ASCII character then comes
+// with NUL bytes): say what the file is rather than list its NULs.
+bool notUtf16or32(const std::string &text, const std::string &file, std::vector<ConfigError> &errors)
+{
+	const bool bom16or32 = text.compare(0, 2, "\xfe\xff") == 0 || text.compare(0, 2, "\xff\xfe") == 0 ||
+			       text.compare(0, 4, std::string("\0\0\xfe\xff", 4)) == 0;
+	if (bom16or32)
+		add(errors, file, {}, "", "UTF-16 or UTF-32 text (it starts with a byte order mark); save it as UTF-8");
+	return !bom16or32;
+}
+
+// Every control byte, at its line:col, before yaml-cpp sees the text (see
+// findControlBytes() for why).
+bool noControlBytes(const std::string &text, const std::string &file, std::vector<ConfigError> &errors)
+{
+	std::size_t total = 0;
+	const std::vector<cfg::ControlByte> found = cfg::findControlBytes(text, kMaxControlErrors + 1, &total);
+	for (std::size_t i = 0; i < found.size() && i < kMaxControlErrors; ++i) {
+		char hex[8];
+		std::snprintf(hex, sizeof(hex), "0x%02x", found[i].byte);
+		add(errors, file, cfg::posOf(found[i].at), "",
+		    std::string("control character ") + hex + " (" + cfg::controlName(found[i].byte) +
+			    ") is not allowed (of the control characters only tab, CR and LF are)");
+	}
+	if (total > kMaxControlErrors)
+		add(errors, file, cfg::posOf(found[kMaxControlErrors].at), "",
+		    std::to_string(total - kMaxControlErrors) + " more control characters from here on");
+	return total == 0;
+}
+
 void load(const std::string &text, const std::string &file, int version, const cfg::BindRoot &bind,
 	  const cfg::CrossCheck &cross, std::vector<ConfigError> &errors)
 {
+	if (!notUtf16or32(text, file, errors) || !noControlBytes(text, file, errors))
+		return;
 	YAML::Node root;
 	try {
 		const cfg::DocumentScan scan = cfg::scanDocuments(text);
@@ -154,47 +190,103 @@ int loadConfigString(std::string_view text, const std::string &display_name, Con
 	return ret;
 }
 
+namespace {
+
+// What a file that is not a regular one is, for the error.
+const char *notRegularKind(mode_t mode)
+{
+	if (S_ISDIR(mode))
+		return "a directory";
+	if (S_ISFIFO(mode))
+		return "a FIFO (named pipe)";
+	if (S_ISCHR(mode))
+		return "a character device";
+	if (S_ISBLK(mode))
+		return "a block device";
+	if (S_ISSOCK(mode))
+		return "a socket";
+	return "an unknown kind of file";
+}
+
+int notRegular(mode_t mode, std::string *why)
+{
+	*why = std::string(notRegularKind(mode)) + ", not a regular file";
+	// -EBADFD for the rest, as systemd's stat_verify_regular() does.
+	return S_ISDIR(mode) ? -EISDIR : -EBADFD;
+}
+
+int fromErrno(int err, std::string *why)
+{
+	*why = std::error_code(err, std::generic_category()).message();
+	return -err;
+}
+
+std::string limitText()
+{
+	return "the limit is " + std::to_string(kMaxFileSize) + " bytes (" + std::to_string(kMaxFileSize >> 20) +
+	       " MiB)";
+}
+
+// Only a regular file is read. A FIFO blocks open() and read() until a writer
+// comes (check-config on one hung for ever), a device may never end, and
+// opening some acts (a serial port raises DTR, a watchdog arms): so what
+// stat() says is not a regular file is not even opened, and the open is
+// O_NONBLOCK with fstat() of the fd deciding, in case the path was replaced
+// in between.
+int readRegular(const std::string &path, std::string *out, std::string *why)
+{
+	struct stat st {};
+	if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+		return notRegular(st.st_mode, why);
+	const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+	if (fd < 0)
+		return fromErrno(errno, why);
+	int ret = 0;
+	if (::fstat(fd, &st) < 0) {
+		ret = fromErrno(errno, why);
+	} else if (!S_ISREG(st.st_mode)) {
+		ret = notRegular(st.st_mode, why);
+	} else if (st.st_size > kMaxFileSize) {
+		*why = "file too large: " + std::to_string(st.st_size) + " bytes; " + limitText();
+		ret = -EFBIG;
+	}
+	std::string text;
+	char buf[4096];
+	while (ret == 0) {
+		const ssize_t n = ::read(fd, buf, sizeof(buf));
+		if (n < 0 && errno == EINTR)
+			continue;
+		if (n < 0) {
+			ret = fromErrno(errno, why);
+		} else if (n == 0) {
+			break;
+		} else if (text.size() + static_cast<std::size_t>(n) > kMaxFileSize) {
+			// It grew while being read, or it is a /proc file (size 0).
+			*why = "file too large: it grew past the limit while being read (" +
+			       std::to_string(st.st_size) + " bytes when opened); " + limitText();
+			ret = -EFBIG;
+		} else {
+			text.append(buf, static_cast<std::size_t>(n));
+		}
+	}
+	::close(fd);
+	if (ret == 0)
+		*out = std::move(text);
+	return ret;
+}
+
+} // namespace
+
 namespace cfg {
 
 int readTextFile(const std::string &path, std::string *out, std::vector<ConfigError> &errors)
 {
 	errors.clear();
-	int ret = 0;
-	std::string text;
-	const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-	if (fd < 0) {
-		ret = -errno;
-	} else {
-		struct stat st {};
-		if (::fstat(fd, &st) < 0)
-			ret = -errno;
-		else if (S_ISDIR(st.st_mode))
-			ret = -EISDIR;
-		else if (st.st_size > kMaxFileSize)
-			ret = -EFBIG;
-		char buf[4096];
-		while (ret == 0) {
-			const ssize_t n = ::read(fd, buf, sizeof(buf));
-			if (n < 0 && errno == EINTR)
-				continue;
-			if (n < 0)
-				ret = -errno;
-			else if (n == 0)
-				break;
-			else if (text.size() + static_cast<std::size_t>(n) > kMaxFileSize)
-				ret = -EFBIG; // grew while reading, or not a regular file
-			else
-				text.append(buf, static_cast<std::size_t>(n));
-		}
-		::close(fd);
-	}
-	if (ret < 0) {
-		errors.push_back(ConfigError{path, 0, 0, "",
-					     "cannot read: " + std::error_code(-ret, std::generic_category()).message()});
-		return ret;
-	}
-	*out = std::move(text);
-	return 0;
+	std::string why;
+	const int ret = readRegular(path, out, &why);
+	if (ret < 0)
+		errors.push_back(ConfigError{path, 0, 0, "", "cannot read: " + why});
+	return ret;
 }
 
 } // namespace cfg

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
-// How many documents a YAML stream holds (internal to bb_config).
+// What a YAML stream holds before it is parsed: stray control bytes, how many
+// documents (internal to bb_config).
 #pragma once
 
 #include <yaml-cpp/mark.h>
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 namespace bb::cfg {
 
@@ -21,5 +24,21 @@ struct DocumentScan {
 // a document that starts where the previous one started means the parser
 // made no progress. Throws YAML::ParserException on syntax errors.
 DocumentScan scanDocuments(const std::string &text);
+
+struct ControlByte {
+	YAML::Mark at; // 0-based line and column, counted as yaml-cpp counts them
+	unsigned char byte;
+};
+
+// The first @max bytes of @text that are C0 controls other than TAB, LF and
+// CR, or DEL; *@total receives how many there are in all. YAML 1.2 allows
+// none of them in a stream, but yaml-cpp 0.7 takes them into scalars and
+// even reads NUL as the start of an escape ("/tmp/x<NUL>x41" -> "/tmp/xA"),
+// so they are refused before parsing. UTF-8 multi-byte sequences never
+// contain these bytes.
+std::vector<ControlByte> findControlBytes(const std::string &text, std::size_t max, std::size_t *total);
+
+// "NUL", "ESC", "DEL", ...: the ASCII name of a control byte.
+const char *controlName(unsigned char byte);
 
 } // namespace bb::cfg

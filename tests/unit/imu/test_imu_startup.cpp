@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Start-up sequence, wrong chip, config validation, probe, self-test.
+// Start-up sequence, wrong chip, config validation, probe, self-test (the
+// probe on real hardware is test_imu_probe_hw.cpp).
 #include "imu_harness.h"
 
 #include "icm42688_regs.h"
@@ -9,9 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cerrno>
-#include <cstdio>
 #include <string>
-#include <unistd.h>
 
 using bb::test::Harness;
 
@@ -132,17 +131,6 @@ TEST(ImuProbe, MissingBusDeviceIsEnoent)
 	bb_imu_probe_result r;
 	EXPECT_EQ(bb_imu_probe("/dev/i2c-does-not-exist", 0x68, &r), -ENOENT);
 	EXPECT_EQ(r.err, -ENOENT);
-}
-
-TEST(ImuProbe, RealBusIfPresent)
-{
-	// Hardware: only meaningful on the box; elsewhere there is no /dev/i2c-1.
-	if (access("/dev/i2c-1", R_OK | W_OK) != 0)
-		GTEST_SKIP() << "no accessible /dev/i2c-1 (no I2C hardware here)";
-	bb_imu_probe_result r;
-	int ret = bb_imu_probe("/dev/i2c-1", 0x68, &r);
-	std::printf("%s\n", r.msg);
-	EXPECT_TRUE(ret == 0 || ret == -ENXIO || ret == -EREMOTEIO || ret == -ENODEV) << ret;
 }
 
 TEST(ImuSelfTest, PassesOnAHealthyChip)

@@ -14,6 +14,7 @@
 
 #include <cerrno>
 #include <csignal>
+#include <fcntl.h>
 #include <poll.h>
 #include <pty.h>
 #include <string>
@@ -54,8 +55,12 @@ std::string talkerBytes(int session)
 	return out;
 }
 
-// Child: write the bytes to the pty master at the line's pace, then wait.
-void writer(int master, const std::string &bytes)
+// Child: write the bytes to the pty master at the line's pace (the sleep
+// paces the producer, it waits for nothing), then stay until the reader says
+// it has every byte: the device vanishes when the master closes, and a
+// hang-up drops what the reader has not read yet. The 10 s bound only ends a
+// broken run; the reader's own loop gives up at the same time.
+void writer(int master, const std::string &bytes, int drained)
 {
 	const useconds_t char_us = 10 * 1000000 / 4800;
 	for (size_t i = 0; i < bytes.size(); i += 8) {
@@ -64,8 +69,8 @@ void writer(int master, const std::string &bytes)
 			_exit(1);
 		usleep((useconds_t)n * char_us);
 	}
-	usleep(300000);
-	_exit(0);
+	pollfd p{drained, POLLIN, 0};
+	_exit(poll(&p, 1, 10000) == 1 ? 0 : 2);
 }
 
 struct Reader {
@@ -112,22 +117,25 @@ TEST(PtyDecode, DecodesAt4800BdWithNoiseAndSurvivesTheDeviceVanishing)
 		ASSERT_EQ(openpty(&master, &slave, name, nullptr, nullptr), 0);
 		unlink(link.c_str());
 		ASSERT_EQ(symlink(name, link.c_str()), 0);
-		// The reader (re)opens by the stable name.
-		const uint64_t deadline = bb_time_monotonic_ns() + 2 * BB_NS_PER_S;
-		while (!dev && bb_time_monotonic_ns() < deadline)
-			if (bb_serial_open(&dev, link.c_str(), &k4800) < 0)
-				usleep(20000);
-		ASSERT_TRUE(dev);
+		// The reader (re)opens by the stable name. The pty and the link
+		// exist already: the open has nothing to wait for.
+		ASSERT_EQ(bb_serial_open(&dev, link.c_str(), &k4800), 0);
 		reopened += session > 0;
+		const std::string bytes = talkerBytes(session);
+		int drained[2];
+		ASSERT_EQ(pipe2(drained, O_CLOEXEC), 0);
 		const pid_t pid = fork();
 		ASSERT_GE(pid, 0);
 		if (pid == 0) {
 			close(slave);
-			writer(master, talkerBytes(session));
+			close(drained[1]);
+			writer(master, bytes, drained[0]);
 		}
+		close(drained[0]);
 		// WHEN the reader reads until the talker goes away
 		close(master); // the child holds its own copy
 		bool gone = false;
+		size_t got = 0;
 		const uint64_t stop = bb_time_monotonic_ns() + 10 * BB_NS_PER_S;
 		while (!gone && bb_time_monotonic_ns() < stop) {
 			pollfd p{bb_serial_fd(dev), POLLIN, 0};
@@ -135,14 +143,22 @@ TEST(PtyDecode, DecodesAt4800BdWithNoiseAndSurvivesTheDeviceVanishing)
 			uint8_t buf[256];
 			uint64_t t;
 			int n;
-			while ((n = bb_serial_read(dev, buf, sizeof buf, &t)) > 0)
+			while ((n = bb_serial_read(dev, buf, sizeof buf, &t)) > 0) {
 				r.feed(buf, (size_t)n);
+				got += (size_t)n;
+			}
+			if (got >= bytes.size() && drained[1] >= 0) {
+				close(drained[1]); // every byte is in: the talker may go
+				drained[1] = -1;
+			}
 			if (n == -ENODEV) {
 				gone = true;
 				bb_serial_close(dev);
 				dev = nullptr;
 			}
 		}
+		if (drained[1] >= 0)
+			close(drained[1]);
 		int status = 0;
 		waitpid(pid, &status, 0);
 		close(slave);

@@ -90,10 +90,14 @@ TEST(Serial, ReadsFromPtyWithTimestamps)
 	// WHEN the other end goes away (a USB adapter unplugged)
 	close(slave);
 	close(master);
+	// The hang-up wakes poll() (POLLHUP); 2 s is only the bound of a
+	// regression, not a time the kernel needs.
 	int ret = -EAGAIN;
-	for (int i = 0; i < 20 && ret == -EAGAIN; i++) {
+	const uint64_t deadline = bb_time_monotonic_ns() + 2 * BB_NS_PER_S;
+	while (ret == -EAGAIN && bb_time_monotonic_ns() < deadline) {
+		pollfd p{bb_serial_fd(s), POLLIN, 0};
+		poll(&p, 1, 100);
 		ret = bb_serial_read(s, buf, sizeof buf, &t);
-		usleep(1000);
 	}
 	// THEN the driver says the device is gone
 	EXPECT_EQ(ret, -ENODEV);

@@ -4,6 +4,12 @@
 
 #include <bb/sim/light_character.h>
 
+#include <sys/stat.h>
+
+#include <chrono>
+#include <fcntl.h>
+#include <future>
+
 namespace {
 
 // A minimal valid scenario; tests splice faults into it.
@@ -118,6 +124,40 @@ TEST(Scenario, WrongTypeAndVersion)
 	e = errorsOf(t);
 	ASSERT_EQ(e.size(), 1u);
 	EXPECT_EQ(e[0].key_path, "version");
+}
+
+TEST(Scenario, ControlCharactersAndFifosAreRefusedAsInBridgeboxYaml)
+{
+	// GIVEN a NUL in a value (yaml-cpp would read "<NUL>x41" as 'A') and an
+	// ESC in a comment, THEN both are errors at their line:col.
+	std::string t = kBase;
+	t.replace(t.find("name: t"), 7, std::string("name: t\0x41 # \x1b", 15));
+	const auto e = errorsOf(t);
+	ASSERT_EQ(e.size(), 2u);
+	EXPECT_EQ(e[0].format(), "s.yaml:2:8: control character 0x00 (NUL) is not allowed (of the control characters "
+				 "only tab, CR and LF are)");
+	EXPECT_EQ(e[1].line, 2);
+	EXPECT_EQ(e[1].column, 15);
+	// GIVEN a FIFO as the scenario path, THEN it is refused at once (a
+	// blocking open would wait for a writer for ever: one is opened after 5 s
+	// to release a regression rather than hang).
+	const std::string fifo = simtest::tmpPath("scenario.fifo");
+	::unlink(fifo.c_str());
+	ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+	std::vector<bb::ConfigError> errors;
+	std::future<int> ret = std::async(std::launch::async, [&] {
+		bb::sim::Scenario s;
+		return bb::sim::loadScenarioFile(fifo, s, errors);
+	});
+	if (ret.wait_for(std::chrono::seconds(5)) != std::future_status::ready) {
+		ADD_FAILURE() << "loadScenarioFile blocked on a FIFO";
+		const int w = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+		if (w >= 0)
+			::close(w);
+	}
+	EXPECT_EQ(ret.get(), -EBADFD);
+	ASSERT_EQ(errors.size(), 1u);
+	EXPECT_EQ(errors[0].format(), fifo + ": cannot read: a FIFO (named pipe), not a regular file");
 }
 
 TEST(LightCharacter, Rhythms)

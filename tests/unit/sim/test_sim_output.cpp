@@ -44,11 +44,14 @@ std::vector<std::string> lines(const std::string &s)
 	return out;
 }
 
+bool haveGpsdecode()
+{
+	return std::system("command -v gpsdecode > /dev/null") == 0;
+}
+
 // Run gpsdecode on bytes and return its JSON lines.
 std::vector<std::string> gpsdecode(const std::string &bytes, const char *flags)
 {
-	if (std::system("command -v gpsdecode > /dev/null") != 0)
-		return {};
 	const std::string in = simtest::tmpPath("gpsdecode.in");
 	FILE *f = std::fopen(in.c_str(), "wb");
 	std::fwrite(bytes.data(), 1, bytes.size(), f);
@@ -106,10 +109,12 @@ TEST(SimOutput, SentencesAreWellFormedWithValidChecksums)
 
 TEST(SimOutput, GpsdecodeReadsTheFixesWeReported)
 {
+	// Only a missing decoder skips: one that decodes nothing is a failure.
+	if (!haveGpsdecode())
+		GTEST_SKIP() << "gpsdecode (gpsd-clients) is not installed";
 	const auto rec = simtest::readRecording(simtest::simulate(sample(), "gnss.mcap", 30));
 	const auto json = gpsdecode(serialBytes(rec, "/serial/gnss"), "-j");
-	if (json.empty())
-		GTEST_SKIP() << "gpsdecode (gpsd-clients) is not installed";
+	ASSERT_FALSE(json.empty()) << "gpsdecode -j decoded nothing";
 	std::vector<bb::sim::TruthGnss> truth;
 	for (const auto &m : rec.by_topic.at("/truth/gnss")) {
 		bb::sim::TruthGnss g;
@@ -133,11 +138,12 @@ TEST(SimOutput, GpsdecodeReadsTheFixesWeReported)
 
 TEST(SimOutput, GpsdecodeReadsTheAisReports)
 {
+	if (!haveGpsdecode())
+		GTEST_SKIP() << "gpsdecode (gpsd-clients) is not installed";
 	const bb::sim::Scenario s = sample();
 	const auto rec = simtest::readRecording(simtest::simulate(s, "ais.mcap", 60));
 	const auto json = gpsdecode(serialBytes(rec, "/serial/ais"), "-u -j");
-	if (json.empty())
-		GTEST_SKIP() << "gpsdecode (gpsd-clients) is not installed";
+	ASSERT_FALSE(json.empty()) << "gpsdecode -u -j decoded nothing";
 	bb::WorldFrame world({s.origin[0], s.origin[1], s.origin[2]});
 	bb::sim::WorldScene scene;
 	std::string why;

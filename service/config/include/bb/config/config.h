@@ -9,7 +9,8 @@
 // YAML, fills defaults, writes YAML back and documents itself
 // (config/README.md).
 //
-// What the loader rejects, all errors collected in one pass: YAML syntax
+// What the loader rejects, all errors collected in one pass: control
+// characters (any C0 byte but tab, CR and LF, and DEL), YAML syntax
 // errors, unknown keys (with a "did you mean" suggestion), duplicate keys,
 // wrong types (YAML 1.2 core schema: only true/false are booleans, quoted
 // scalars are strings), values out of range or not in the allowed set,
@@ -49,8 +50,10 @@ int loadConfigString(std::string_view text, const std::string &display_name, Con
  * loadConfigFile() - read @path and load it as loadConfigString() does.
  *
  * Return: 0 on success; -EINVAL for configuration errors; a negative errno
- * when the file cannot be read (-ENOENT, -EACCES, -EISDIR, -EFBIG above
- * 1 MiB, ...), with one ConfigError{path, 0, 0, "", "cannot read: ..."}.
+ * when the file cannot be read (-ENOENT, -EACCES, -EISDIR, -EBADFD for a
+ * FIFO, socket or device, -EFBIG above 1 MiB, ...; see cfg::readTextFile()),
+ * with one ConfigError{path, 0, 0, "", "cannot read: ..."}. Only regular
+ * files are read, and never with a blocking open or read.
  * @out is left untouched on any error.
  */
 int loadConfigFile(const std::string &path, Config &out, std::vector<ConfigError> &errors);

@@ -27,9 +27,11 @@ using CrossCheck = std::function<void(const PositionMap &, const std::string &fi
  * loadDocument() - parse @text as one YAML mapping with `version: @version`
  * and bind it.
  *
- * Checks, all errors collected: YAML syntax, one document holding a mapping,
- * the version, every key (unknown, duplicate, type, range, set, required),
- * then @cross (may be empty). Errors are in file order.
+ * Checks, all errors collected: no control characters (C0 but tab, CR and
+ * LF, and DEL, each at its line:col) and no UTF-16/32 byte order mark, YAML
+ * syntax, one document holding a mapping, the version, every key (unknown,
+ * duplicate, type, range, set, required), then @cross (may be empty).
+ * Errors are in file order.
  *
  * Return: 0, or -EINVAL with @errors not empty. The bound struct is in an
  * unspecified state on error: bind into a temporary and copy on success.
@@ -38,8 +40,15 @@ int loadDocument(std::string_view text, const std::string &file, int version, co
 		 const CrossCheck &cross, std::vector<ConfigError> &errors);
 
 /**
- * readTextFile() - the whole of a file of at most 1 MiB.
- * Return: 0, or a negative errno with one ConfigError{path, 0, 0, "", "cannot read: ..."}.
+ * readTextFile() - the whole of a regular file of at most 1 MiB.
+ *
+ * Never blocks: a FIFO, socket, device or directory is refused without
+ * being read (nor opened when stat() already tells).
+ *
+ * Return: 0, or a negative errno (-ENOENT, -EACCES, -EISDIR, -EBADFD for any
+ * other file that is not regular, -EFBIG above 1 MiB, ...) with one
+ * ConfigError{path, 0, 0, "", "cannot read: ..."} that names the kind of
+ * file, or the size and the limit.
  */
 int readTextFile(const std::string &path, std::string *text, std::vector<ConfigError> &errors);
 
