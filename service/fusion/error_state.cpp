@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <bb/fusion/error_state.h>
 
+#include "error_model.h"
+
 #include <bb/core/frames.h>
 #include <bb/core/geodesy.h>
 
@@ -10,44 +12,48 @@
 
 namespace bb::fusion {
 
-namespace {
-
-using Block = Eigen::Matrix<double, 3, kStates>;
-
-// F P for the sparse F of the error model, by blocks of three rows.
-Covariance timesF(const Covariance &P, const Eigen::Matrix3d &R, const Eigen::Matrix3d &Fvpsi,
-		  const Eigen::Matrix3d &Fvp, double inv_tau)
+ErrorModel errorModel(const NavState &s, const ImuIncrement &inc, const ProcessNoise &q)
 {
-	const Eigen::Matrix3d O = skew(Eigen::Vector3d(0, 0, kEarthRate_rad_s));
-	Covariance FP = Covariance::Zero();
-	FP.middleRows<3>(kAtt) = -O * P.middleRows<3>(kAtt) - R * P.middleRows<3>(kBg);
-	FP.middleRows<3>(kVel) = Fvpsi * P.middleRows<3>(kAtt) - 2.0 * O * P.middleRows<3>(kVel) +
-				  Fvp * P.middleRows<3>(kPos) - R * P.middleRows<3>(kBa);
-	FP.middleRows<3>(kPos) = P.middleRows<3>(kVel);
-	FP.middleRows<3>(kGnssErr) = -inv_tau * P.middleRows<3>(kGnssErr);
+	ErrorModel m;
+	m.O = skew(Eigen::Vector3d(0, 0, kEarthRate_rad_s));
+	m.R = s.R_e_i;
+	m.Fvpsi = -skew(inc.f_e_m_s2);
+	// Gravity gradient (C.63): 2 g / r along the local vertical.
+	const double r = s.p_e_ei_m.norm();
+	m.Fvp.setZero();
+	if (r > 1e6) {
+		const Eigen::Vector3d u = s.p_e_ei_m / r;
+		m.Fvp = (2.0 * 9.80665 / r) * u * u.transpose();
+	}
+	m.inv_tau = q.gnss_error_correlation_s > 0 ? 1.0 / q.gnss_error_correlation_s : 0.0;
+	return m;
+}
+
+template <int N>
+Eigen::Matrix<double, N, N> timesF(const ErrorModel &m, const Eigen::Matrix<double, N, N> &P)
+{
+	Eigen::Matrix<double, N, N> FP = Eigen::Matrix<double, N, N>::Zero();
+	FP.template middleRows<3>(kAtt) = -m.O * P.template middleRows<3>(kAtt) - m.R * P.template middleRows<3>(kBg);
+	FP.template middleRows<3>(kVel) = m.Fvpsi * P.template middleRows<3>(kAtt) -
+					  2.0 * m.O * P.template middleRows<3>(kVel) +
+					  m.Fvp * P.template middleRows<3>(kPos) - m.R * P.template middleRows<3>(kBa);
+	FP.template middleRows<3>(kPos) = P.template middleRows<3>(kVel);
+	if constexpr (N > kGnssErr)
+		FP.template middleRows<3>(kGnssErr) = -m.inv_tau * P.template middleRows<3>(kGnssErr);
 	return FP;
 }
 
-} // namespace
+template Covariance timesF<kStates>(const ErrorModel &, const Covariance &);
 
 void ErrorStateFilter::predict(const NavState &s, const ImuIncrement &inc, const ProcessNoise &q)
 {
 	const double dt = inc.dt_s;
-	const Eigen::Matrix3d &R = s.R_e_i;
-	const Eigen::Matrix3d Fvpsi = -skew(inc.f_e_m_s2);
-	// Gravity gradient (C.63): 2 g / r along the local vertical.
-	const double r = s.p_e_ei_m.norm();
-	Eigen::Matrix3d Fvp = Eigen::Matrix3d::Zero();
-	if (r > 1e6) {
-		const Eigen::Vector3d u = s.p_e_ei_m / r;
-		Fvp = (2.0 * 9.80665 / r) * u * u.transpose();
-	}
-	const double inv_tau = q.gnss_error_correlation_s > 0 ? 1.0 / q.gnss_error_correlation_s : 0.0;
+	const ErrorModel m = errorModel(s, inc, q);
 
 	// P' = Phi P Phi^T + Qd with Phi = I + F dt:
 	// P + dt (FP + (FP)^T) + dt^2 F (FP)^T.
-	const Covariance FP = timesF(P, R, Fvpsi, Fvp, inv_tau);
-	const Covariance FPFt = timesF(FP.transpose(), R, Fvpsi, Fvp, inv_tau);
+	const Covariance FP = timesF<kStates>(m, P);
+	const Covariance FPFt = timesF<kStates>(m, FP.transpose());
 	P += dt * (FP + FP.transpose()) + (dt * dt) * FPFt;
 
 	const double qg = q.gyro_white_rad_s_rthz * q.gyro_white_rad_s_rthz * dt;
@@ -55,7 +61,7 @@ void ErrorStateFilter::predict(const NavState &s, const ImuIncrement &inc, const
 	const double qba = q.accel_bias_rw_m_s2_rts * q.accel_bias_rw_m_s2_rts * dt;
 	const double qbg = q.gyro_bias_rw_rad_s_rts * q.gyro_bias_rw_rad_s_rts * dt;
 	P.block<3, 3>(kGnssErr, kGnssErr) +=
-		(2.0 * inv_tau * dt) * gnssErrorCovariance(s.p_e_ei_m, q.gnss_error_sigma_m, q.gnss_error_vertical_sigma_m);
+		(2.0 * m.inv_tau * dt) * gnssErrorCovariance(s.p_e_ei_m, q.gnss_error_sigma_m, q.gnss_error_vertical_sigma_m);
 	for (int k = 0; k < 3; k++) {
 		P(kAtt + k, kAtt + k) += qg;
 		P(kVel + k, kVel + k) += qa;

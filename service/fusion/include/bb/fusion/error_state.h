@@ -62,13 +62,13 @@ public:
 		    const Eigen::Matrix<double, M, M> &R, double gate_sigma, StateVector *dx, double *nis);
 };
 
-// Feed an estimated error back into the nominal state (closed loop, C.92-C.95
-// with the bias and GNSS-error states) and return the GNSS error estimate's
-// correction for the caller's copy.
 // Steady-state covariance of the GNSS error in ECEF at position p_e_m:
 // diag(h^2, h^2, v^2) in the local level frame.
 Eigen::Matrix3d gnssErrorCovariance(const Eigen::Vector3d &p_e_m, double sigma_h_m, double sigma_v_m);
 
+// Feed an estimated error back into the nominal state (closed loop, C.92-C.95
+// with the bias and GNSS-error states); the GNSS error estimate is the
+// caller's and is corrected in place.
 void applyCorrection(NavState &s, Eigen::Vector3d &gnss_error_e_m, const StateVector &dx);
 
 } // namespace bb::fusion

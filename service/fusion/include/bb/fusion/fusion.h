@@ -18,8 +18,8 @@
 #pragma once
 
 #include <bb/fusion/error_state.h>
-#include <bb/fusion/fusion_params.h>
 #include <bb/fusion/nav_state.h>
+#include <bb/fusion/params.h>
 #include <bb/sample.h>
 
 #include <Eigen/Core>
@@ -105,26 +105,44 @@ public:
 	bool aligned() const { return aligned_; }
 
 private:
+	// One implementation file per concern (service/fusion/):
+	//   fusion.cpp         the samples in: validity, counters, routing
+	//   delay_queue.cpp    the delayed filter clock and the measurement queue
+	//   alignment.cpp      starting the filter, and restarting its position
+	//   gnss_update.cpp    GNSS position and velocity updates
+	//   heading_update.cpp true and magnetic headings, their update
+	//   imu_less.cpp       the estimate without an IMU
+	//   pose.cpp           poseAt() and the pose of a state
+	//   status.cpp         mode and reasons
 	struct Pending {
 		enum Kind { kGnss, kHeading } kind;
 		bb_gnss_fix gnss;
 		bb_heading heading;
 	};
 
+	// delay_queue.cpp
+	void queueImu(const bb_imu_sample &s);
+	void queueMeasurement(uint64_t t_ns, const Pending &pd, SensorCounters &c);
+	void dropUnbridgeable();
 	void processImu(const bb_imu_sample &s);
 	void fuseDue(uint64_t t_ns);
-	void fuseGnss(const bb_gnss_fix &f);
-	void fuseHeading(const bb_heading &h);
+	// alignment.cpp
 	bool tryAlign(const bb_imu_sample &s);
 	void resetToGnss(const bb_gnss_fix &f);
-	void updateStatus(uint64_t t_ns);
-	double headingTimeout() const;
-	void imuLessGnss(const bb_gnss_fix &f);
-	void imuLessHeading(const bb_heading &h);
+	// gnss_update.cpp, heading_update.cpp
+	void fuseGnss(const bb_gnss_fix &f);
+	void fuseHeading(const bb_heading &h);
 	double headingSigma(const bb_heading &h) const;
 	bool trueHeading(const bb_heading &h, double *psi_rad) const;
+	// imu_less.cpp
+	void imuLessGnss(const bb_gnss_fix &f);
+	void imuLessHeading(const bb_heading &h);
 	PoseEstimate imuLessPose(uint64_t t_ns) const;
+	// pose.cpp
 	PoseEstimate fromState(const NavState &s, const Covariance &P, uint64_t t_ns) const;
+	// status.cpp
+	void updateStatus(uint64_t t_ns);
+	double headingTimeout() const;
 
 	FusionParams p_;
 	Eigen::Matrix3d R_i_s_;  // ship axes into chip axes

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Everything the filter needs to know about the installation and its sensors,
-// as plain values. fusionParamsFromConfig() fills it from bridgebox.yaml; tests
-// and the simulator's replay build it directly.
+// as plain values. bb_fusion never reads the configuration:
+// fusionParamsFromConfig() (bb_fusion_config, <bb/fusion/fusion_params.h>)
+// fills this from bridgebox.yaml; tests and benchmarks build it directly.
 #pragma once
 
 #include <bb/fusion/error_state.h>
@@ -12,10 +13,6 @@
 #include <map>
 #include <utility>
 #include <vector>
-
-namespace bb {
-struct Config;
-}
 
 namespace bb::fusion {
 
@@ -59,8 +56,6 @@ struct FusionParams {
 	double delay_horizon_s = 0.4;      // the filter runs this far behind the newest IMU sample
 	double imu_less_tilt_sigma_rad = 0.035; // roll/pitch 1-sigma reported without an IMU
 };
-
-FusionParams fusionParamsFromConfig(const Config &c);
 
 // Deviation for a magnetic sensor heading: linear interpolation in a table
 // sorted by heading, periodic over 360 degrees; 0 for an empty table.

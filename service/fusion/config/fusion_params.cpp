@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: MIT
+// The mapping of bridgebox.yaml's installation and fusion sections onto the
+// filter's parameters (bb_fusion_config).
 #include <bb/fusion/fusion_params.h>
 
 #include <bb/config/config_types.h>
@@ -68,27 +70,6 @@ FusionParams fusionParamsFromConfig(const Config &c)
 	p.delay_horizon_s = f.delay_horizon_ms / 1000.0;
 	p.imu_less_tilt_sigma_rad = deg2rad(f.imu_less_tilt_sigma_deg);
 	return p;
-}
-
-double deviationFromTable(const std::vector<std::pair<double, double>> &t, double heading_rad)
-{
-	if (t.empty())
-		return 0.0;
-	if (t.size() == 1)
-		return t[0].second;
-	const double h = wrapTwoPi(heading_rad);
-	// Find the entries around h, wrapping past 360 degrees.
-	size_t hi = 0;
-	while (hi < t.size() && t[hi].first < h)
-		hi++;
-	const auto &b = t[hi % t.size()];
-	const auto &a = t[(hi + t.size() - 1) % t.size()];
-	double span = b.first - a.first, off = h - a.first;
-	if (span <= 0)
-		span += 2 * kPi;
-	if (off < 0)
-		off += 2 * kPi;
-	return a.second + (b.second - a.second) * (off / span);
 }
 
 } // namespace bb::fusion

@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: MIT
+// Starting the filter: level the accelerometers, take the heading from the
+// heading sensor and position and velocity from a fix, and set the initial
+// covariance (docs/FUSION.md, 4). And restarting its position from a fix when
+// the receiver has been rejected for too long (resetToGnss).
+#include <bb/fusion/fusion.h>
+
+#include "fusion_util.h"
+#include "gnss_fix.h"
+
+#include <bb/core/frames.h>
+#include <bb/core/geodesy.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace bb::fusion {
+
+bool Fusion::tryAlign(const bb_imu_sample &s)
+{
+	// Level over the last align_s of samples: a window that ends without a
+	// fix and a heading starts again, so the tilt is that of the moment of
+	// alignment, not the mean of a long wait while the ship rolls.
+	if (align_n_ > 0 && sec(s.hdr.t_meas_ns, align_first_ns_) > p_.align_s && (!have_fix_ || !have_heading_))
+		align_n_ = 0;
+	if (align_n_ == 0) {
+		align_first_ns_ = s.hdr.t_meas_ns;
+		align_accel_sum_.setZero();
+	}
+	align_accel_sum_ += vec(s.accel_m_s2);
+	align_n_++;
+	// Measurements older than the window are of no use any more.
+	while (!pending_.empty() && pending_.begin()->first < align_first_ns_)
+		pending_.erase(pending_.begin());
+	if (sec(s.hdr.t_meas_ns, align_first_ns_) < p_.align_s || !have_fix_ || !have_heading_)
+		return false;
+	double psi;
+	if (!trueHeading(last_heading_, &psi))
+		return false;
+
+	const Eigen::Matrix3d R_s_b = rotationShipFromBody();
+	const Eigen::Matrix3d R_b_i = R_s_b.transpose() * p_.R_s_imu;
+	const Eigen::Vector3d f_b = R_b_i * (align_accel_sum_ / align_n_);
+	EulerZyx e;
+	e.roll_rad = std::atan2(-f_b.y(), -f_b.z());
+	e.pitch_rad = std::atan2(f_b.x(), std::hypot(f_b.y(), f_b.z()));
+	e.yaw_rad = psi;
+	const Eigen::Matrix3d R_n_b = rotationFromEulerZyx(e);
+	const bb_gnss_fix &f = last_fix_;
+	const double h = std::isnan(ellipsoidHeight(f)) ? 0.0 : ellipsoidHeight(f);
+	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(f.lat_deg, f.lon_deg);
+
+	x_ = NavState{};
+	x_.t_ns = s.hdr.t_meas_ns;
+	x_.R_e_i = R_e_n * R_n_b * R_b_i.transpose();
+	x_.p_e_ei_m = geodeticToEcef({f.lat_deg, f.lon_deg, h}) - x_.R_e_i * l_i_sa_;
+	Eigen::Vector3d v_n(std::isnan(f.vel_ned_m_s[0]) ? 0.0 : f.vel_ned_m_s[0],
+			    std::isnan(f.vel_ned_m_s[1]) ? 0.0 : f.vel_ned_m_s[1], 0.0);
+	x_.v_e_ei_m_s = R_e_n * v_n;
+	gnss_err_e_m_.setZero();
+
+	// Initial uncertainty. Levelling under way errs by the ship's own
+	// accelerations: pitching 0.3 degrees every 10 s accelerates an IMU
+	// 57 m above the keel by 0.12 m/s^2 (0.7 degrees of apparent tilt),
+	// hence 2 degrees. GNSS velocity makes the tilt observable and the
+	// filter settles it within seconds to tens of seconds.
+	Covariance &P = kf_.P;
+	P.setZero();
+	const double shd = headingSigma(last_heading_) * 2.0;
+	const Eigen::Vector3d att_ned(deg2rad(2.0), deg2rad(2.0), std::max(shd, deg2rad(0.5)));
+	P.block<3, 3>(kAtt, kAtt) = R_e_n * att_ned.array().square().matrix().asDiagonal() * R_e_n.transpose();
+	const double sv = std::isnan(f.vel_ned_m_s[0]) ? 2.0 : 0.5;
+	P.block<3, 3>(kVel, kVel) = R_e_n * Eigen::Vector3d(sv * sv, sv * sv, 0.25).asDiagonal() * R_e_n.transpose();
+	const double sh = horizontalSigma(f, p_.gnss_uere_m), sv_ = verticalSigma(f, sh);
+	const double sbh = std::min(p_.noise.gnss_error_sigma_m, sh);
+	const double sbv = std::min(p_.noise.gnss_error_vertical_sigma_m, sv_);
+	const Eigen::Matrix3d Pb = gnssErrorCovariance(x_.p_e_ei_m, sbh, sbv);
+	const double wv = std::isnan(ellipsoidHeight(f)) ? 100.0 : whiteVariance(sv_, sbv);
+	P.block<3, 3>(kPos, kPos) =
+		Pb + R_e_n * Eigen::Vector3d(whiteVariance(sh, sbh), whiteVariance(sh, sbh), wv).asDiagonal() * R_e_n.transpose();
+	P.block<3, 3>(kBa, kBa) = Eigen::Matrix3d::Identity() * p_.accel_bias_sigma_m_s2 * p_.accel_bias_sigma_m_s2;
+	P.block<3, 3>(kBg, kBg) = Eigen::Matrix3d::Identity() * p_.gyro_bias_sigma_rad_s * p_.gyro_bias_sigma_rad_s;
+	P.block<3, 3>(kGnssErr, kGnssErr) = Pb;
+	// The position came from the fix, so its error is the fix's error: the
+	// GNSS error state (estimate 0, error -b) is anti-correlated with it.
+	P.block<3, 3>(kPos, kGnssErr) = -Pb;
+	P.block<3, 3>(kGnssErr, kPos) = -Pb;
+
+	aligned_ = true;
+	history_.clear();
+	history_.push_back(x_);
+	// Measurements older than the alignment are spent.
+	while (!pending_.empty() && pending_.begin()->first <= x_.t_ns)
+		pending_.erase(pending_.begin());
+	last_gnss_fused_ns_ = last_heading_fused_ns_ = x_.t_ns;
+	return true;
+}
+
+void Fusion::resetToGnss(const bb_gnss_fix &f)
+{
+	const double h = std::isnan(ellipsoidHeight(f)) ? 0.0 : ellipsoidHeight(f);
+	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(f.lat_deg, f.lon_deg);
+	x_.p_e_ei_m = geodeticToEcef({f.lat_deg, f.lon_deg, h}) - x_.R_e_i * l_i_sa_;
+	if (!std::isnan(f.vel_ned_m_s[0]) && !std::isnan(f.vel_ned_m_s[1])) {
+		Eigen::Vector3d v_n = R_e_n.transpose() * x_.v_e_ei_m_s;
+		v_n.x() = f.vel_ned_m_s[0];
+		v_n.y() = f.vel_ned_m_s[1];
+		x_.v_e_ei_m_s = R_e_n * v_n;
+	}
+	gnss_err_e_m_.setZero();
+	Covariance &P = kf_.P;
+	for (int blk : {kPos, kVel, kGnssErr}) {
+		P.middleRows<3>(blk).setZero();
+		P.middleCols<3>(blk).setZero();
+	}
+	const double sh = horizontalSigma(f, p_.gnss_uere_m), sv = verticalSigma(f, sh);
+	const double sbh = std::min(p_.noise.gnss_error_sigma_m, sh);
+	const double sbv = std::min(p_.noise.gnss_error_vertical_sigma_m, sv);
+	const Eigen::Matrix3d Pb = gnssErrorCovariance(x_.p_e_ei_m, sbh, sbv);
+	P.block<3, 3>(kPos, kPos) =
+		Pb + R_e_n * Eigen::Vector3d(whiteVariance(sh, sbh), whiteVariance(sh, sbh), whiteVariance(sv, sbv))
+				     .asDiagonal() * R_e_n.transpose();
+	P.block<3, 3>(kVel, kVel) = Eigen::Matrix3d::Identity() * 0.25;
+	P.block<3, 3>(kGnssErr, kGnssErr) = Pb;
+	P.block<3, 3>(kPos, kGnssErr) = -Pb;
+	P.block<3, 3>(kGnssErr, kPos) = -Pb;
+	status_.gnss_resets++;
+}
+
+} // namespace bb::fusion

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+// The delay queue (PX4 EKF2's delayed-state fusion, docs/FUSION.md, 3): the
+// filter runs delay_horizon_s behind the newest IMU sample, measurements wait
+// ordered by their time of validity and are fused when the filter reaches
+// that time, and the filter's states are kept for poseAt() in the past.
+#include <bb/fusion/fusion.h>
+
+#include "error_model.h"
+#include "fusion_util.h"
+#include "integrate.h"
+
+#include <Eigen/Core>
+
+#include <cmath>
+
+namespace bb::fusion {
+
+void Fusion::queueImu(const bb_imu_sample &s)
+{
+	imu_queue_.push_back(s);
+	const uint64_t horizon_ns = (uint64_t)(p_.delay_horizon_s * 1e9);
+	while (!imu_queue_.empty() && imu_queue_.front().hdr.t_meas_ns + horizon_ns <= newest_imu_ns_) {
+		const bb_imu_sample k = imu_queue_.front();
+		imu_queue_.pop_front();
+		processImu(k);
+	}
+}
+
+void Fusion::queueMeasurement(uint64_t t_ns, const Pending &pd, SensorCounters &c)
+{
+	// Older than the filter: its time has passed, it can no longer be fused
+	// where it was true.
+	if (aligned_ && t_ns < x_.t_ns) {
+		c.late++;
+		return;
+	}
+	pending_.emplace(t_ns, pd);
+}
+
+void Fusion::dropUnbridgeable()
+{
+	// The IMU is away: keep what may still be fused across a short gap,
+	// not more.
+	const uint64_t keep_ns = (uint64_t)((p_.imu_bridge_s + p_.delay_horizon_s) * 1e9);
+	while (!pending_.empty() && pending_.begin()->first + keep_ns < newest_ns_)
+		pending_.erase(pending_.begin());
+}
+
+void Fusion::processImu(const bb_imu_sample &s)
+{
+	const Eigen::Vector3d accel = vec(s.accel_m_s2), gyro = vec(s.gyro_rad_s);
+	if (!aligned_) {
+		if (tryAlign(s)) {
+			last_accel_ = accel;
+			last_gyro_ = gyro;
+		}
+		return;
+	}
+	const double dt = sec(s.hdr.t_meas_ns, x_.t_ns);
+	if (dt <= 0)
+		return;
+	if (dt > p_.imu_gap_s) {
+		status_.imu_gaps++;
+		last_imu_gap_ns_ = s.hdr.t_meas_ns;
+	}
+	integrate(
+		x_, gravity_, p_.imu_gap_s, last_accel_, last_gyro_, accel, gyro, s.hdr.t_meas_ns,
+		[this](const NavState &x, const ImuIncrement &inc) { kf_.predict(x, inc, p_.noise); },
+		[this](uint64_t t) { fuseDue(t); });
+	gnss_err_e_m_ *= gnssErrorDecay(dt, p_.noise.gnss_error_correlation_s);
+	last_accel_ = accel;
+	last_gyro_ = gyro;
+	status_.imu.fused++;
+	fuseDue(x_.t_ns);
+
+	history_.push_back(x_);
+	const uint64_t keep_ns = (uint64_t)((p_.delay_horizon_s + 2.0) * 1e9);
+	while (!history_.empty() && history_.front().t_ns + keep_ns < x_.t_ns)
+		history_.pop_front();
+}
+
+void Fusion::fuseDue(uint64_t t_ns)
+{
+	while (!pending_.empty() && pending_.begin()->first <= t_ns) {
+		const Pending pd = pending_.begin()->second;
+		pending_.erase(pending_.begin());
+		if (pd.kind == Pending::kGnss)
+			fuseGnss(pd.gnss);
+		else
+			fuseHeading(pd.heading);
+	}
+}
+
+} // namespace bb::fusion

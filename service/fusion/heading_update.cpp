@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+// Headings: a true heading from what the sensor sent (magnetic ones with
+// their deviation and variation), its sigma per source, and the update with
+// freeze detection.
+#include <bb/fusion/fusion.h>
+
+#include "fusion_util.h"
+#include "measurement_models.h"
+
+#include <bb/core/frames.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace bb::fusion {
+
+bool Fusion::trueHeading(const bb_heading &h, double *psi_rad) const
+{
+	if (std::isnan(h.heading_rad))
+		return false;
+	double psi = h.heading_rad;
+	if (h.reference == BB_HEADING_MAGNETIC) {
+		// HDG: sensor heading + deviation + variation; HDM: magnetic + variation.
+		if (!std::isnan(h.deviation_rad))
+			psi += h.deviation_rad;
+		else
+			psi += deviationFromTable(p_.deviation_table_rad, psi);
+		// Variation: the sentence's own, else the GNSS receiver's (RMC),
+		// else the configured one.
+		psi += !std::isnan(h.variation_rad)        ? (double)h.variation_rad
+		       : !std::isnan(gnss_variation_rad_) ? gnss_variation_rad_
+							  : p_.magnetic_variation_rad;
+	} else if (h.reference != BB_HEADING_TRUE) {
+		return false;
+	}
+	*psi_rad = wrapTwoPi(psi);
+	return true;
+}
+
+double Fusion::headingSigma(const bb_heading &h) const
+{
+	const auto it = p_.heading_sigma_by_source.find(h.hdr.source);
+	return it != p_.heading_sigma_by_source.end() ? it->second : p_.heading_sigma_rad;
+}
+
+void Fusion::fuseHeading(const bb_heading &h)
+{
+	double z;
+	if (!trueHeading(h, &z))
+		return;
+	const uint64_t t = h.hdr.t_meas_ns;
+	const Eigen::Matrix3d R_s_b = rotationShipFromBody();
+	const Eigen::Matrix3d R_i_b = R_i_s_ * R_s_b;
+	const MeasurementModel<1> m = headingModel(x_, R_i_b);
+	const double psi_hat = m.h(0);
+
+	// Freeze: the very same reading while the filter's heading moved.
+	if ((float)h.heading_rad == (float)heading_same_rad_) {
+		if (sec(t, heading_same_since_ns_) >= p_.heading_freeze_s &&
+		    std::fabs(wrapPi(psi_hat - heading_at_same_start_rad_)) > std::max(3 * headingSigma(h), deg2rad(0.3)))
+			heading_frozen_ = true;
+	} else {
+		heading_same_rad_ = h.heading_rad;
+		heading_same_since_ns_ = t;
+		heading_at_same_start_rad_ = psi_hat;
+		heading_frozen_ = false;
+	}
+	if (heading_frozen_) {
+		status_.heading.frozen++;
+		return;
+	}
+
+	Eigen::Matrix<double, 1, 1> y;
+	y(0) = wrapPi(z - psi_hat);
+	Eigen::Matrix<double, 1, 1> R;
+	R(0) = headingSigma(h) * headingSigma(h);
+	StateVector dx;
+	double nis;
+	if (!kf_.update<1>(y, m.H, R, p_.heading_gate_sigma, &dx, &nis)) {
+		status_.heading.rejected++;
+		if (heading_rejected_since_ns_ == 0)
+			heading_rejected_since_ns_ = t;
+		return;
+	}
+	applyCorrection(x_, gnss_err_e_m_, dx);
+	heading_rejected_since_ns_ = 0;
+	last_heading_fused_ns_ = t;
+	status_.heading.fused++;
+}
+
+} // namespace bb::fusion

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+// Internal to bb_fusion: each measurement's prediction h(x) from the nominal
+// state and its Jacobian H, in one place per measurement so that the update
+// and tests/unit/fusion/test_jacobians.cpp use the same model.
+//
+// Convention (error_state.h): dx = estimate - truth and the innovation is
+// y = z - h(x) = H dx + v, so H = -dh/d(dx) at the estimate. Attitude errors
+// are small rotations on the left in ECEF: R_e_i = (I + [dpsi x]) R_true.
+#pragma once
+
+#include <bb/fusion/error_state.h>
+#include <bb/fusion/nav_state.h>
+
+#include <Eigen/Core>
+
+namespace bb::fusion {
+
+template <int M>
+struct MeasurementModel {
+	Eigen::Matrix<double, M, 1> h;
+	Eigen::Matrix<double, M, kStates> H;
+};
+
+// The GNSS antenna's position in ECEF as the receiver reports it: the IMU's
+// position, the lever arm l_i_sa (chip axes) and the receiver's own error.
+MeasurementModel<3> gnssPositionModel(const NavState &x, const Eigen::Vector3d &l_i_sa,
+				      const Eigen::Vector3d &gnss_err_e_m);
+
+// The antenna's velocity in ECEF: the IMU's velocity plus the lever arm's
+// rotation, with the raw (uncorrected) gyro reading of the state's time.
+MeasurementModel<3> gnssVelocityModel(const NavState &x, const Eigen::Vector3d &gyro_rad_s,
+				      const Eigen::Vector3d &l_i_sa);
+
+// True heading (ZYX yaw in the local NED frame) of the body axes b, fixed to
+// the chip by R_i_b.
+MeasurementModel<1> headingModel(const NavState &x, const Eigen::Matrix3d &R_i_b);
+
+// Heading (yaw of ZYX) of a body-to-NED rotation and its derivative with
+// respect to a small rotation a applied on the left, R' = (I + [a x]) R.
+double headingOf(const Eigen::Matrix3d &R_n_b, Eigen::RowVector3d *d_da);
+
+} // namespace bb::fusion
