@@ -23,7 +23,7 @@ echo "== bridgebox info"
 "$bb" info "$out/sample-voyage.mcap" | grep -v '^      '
 echo
 echo "== the AR overlay of the voyage (bridgebox replay --out)"
-rm -f "$out"/still-*.png
+rm -f "$out"/still-*.png "$out"/overlay-*.png
 "$bb" replay "$out/sample-voyage.mcap" --out "$out" --still-every 20
 cat "$out/summary.txt"
 echo
@@ -34,5 +34,5 @@ echo
 echo "== the simulated camera under each condition"
 "$bb" contact-sheet "$scenario" --out "$out/contact-sheet.png" --times 5,60,110
 echo
-echo "demo output in $out: overlay.mp4, still-*.png, summary.txt, fusion/ (plots, summary.md),"
+echo "demo output in $out: overlay.mp4, overlay-*.png, summary.txt, fusion/ (plots, summary.md),"
 echo "contact-sheet.png, sample-voyage.mcap"

@@ -10,6 +10,8 @@ sensors:
       baud: 9600
       role: mixed
       latency_ms: 110
+      # This receiver's GGA is 84 characters, past NMEA 0183's 82.
+      max_sentence_length: 120
     - name: ais
       device: ../../tests/data/nmea-gpsd/ais-nmea.log
       baud: 38400

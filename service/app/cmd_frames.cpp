@@ -15,7 +15,9 @@ namespace bb::app {
 int cmdFrames(int argc, char **argv)
 {
 	static const char kUsage[] = "usage: bridgebox frames FILE.mcap --out DIR [--every N]\n\n"
-				     "Write the recording's camera frames (JPEG) to DIR, every Nth frame.\n";
+				     "Write the recording's camera frames (JPEG) to DIR, every Nth frame.\n"
+				     "Exit status: 0 clean, 1 the recording was damaged (what was lost is listed),\n"
+				     "2 nothing was readable.\n";
 	static const option opts[] = {
 		{"out", required_argument, nullptr, 'o'},
 		{"every", required_argument, nullptr, 'e'},
@@ -41,8 +43,10 @@ int cmdFrames(int argc, char **argv)
 		return kExitBadInput;
 	mkdir(out.c_str(), 0755);
 	mcap::Message m;
-	uint64_t written = 0, bad = 0;
-	while (reader.next(&m) > 0) {
+	uint64_t written = 0, bad = 0, messages = 0;
+	int r;
+	while ((r = reader.next(&m)) > 0) {
+		messages++;
 		const auto ch = reader.channels().find(m.channel_id);
 		if (ch == reader.channels().end() || ch->second.message_encoding != rec::kFrameEncoding)
 			continue;
@@ -53,8 +57,8 @@ int cmdFrames(int argc, char **argv)
 		}
 		if (h.sequence % (uint64_t)every)
 			continue;
-		std::string name = ch->second.topic.substr(8); // "/camera/<name>/frames"
-		name = name.substr(0, name.find('/'));
+		const auto input = ch->second.metadata.find("input");
+		const std::string name = input != ch->second.metadata.end() ? input->second : std::to_string(ch->first);
 		char path[512];
 		std::snprintf(path, sizeof path, "%s/%06u-%s.jpg", out.c_str(), h.sequence, name.c_str());
 		FILE *f = std::fopen(path, "wb");
@@ -70,7 +74,8 @@ int cmdFrames(int argc, char **argv)
 	if (bad)
 		std::printf(" (%llu frame messages unreadable)", (unsigned long long)bad);
 	std::printf("\n");
-	return kExitOk;
+	printDamage(stdout, reader);
+	return recordingExitCode(reader, messages, r);
 }
 
 } // namespace bb::app

@@ -35,7 +35,8 @@ int cmdInfo(int argc, char **argv)
 		"List a recording's channels (topic, encoding, metadata), the number of\n"
 		"messages and bytes on each, its time span and its metadata records.\n"
 		"A file cut off mid-write is read up to its last complete message and\n"
-		"reported as truncated.\n";
+		"reported as truncated; damage (CRC errors, corrupt records) is passed\n"
+		"over and listed. Exit status: 0 clean, 1 damaged, 2 nothing readable.\n";
 	if (wantsHelp(argc, argv) || argc != 2)
 		return usage(kUsage, wantsHelp(argc, argv));
 	const std::string path = argv[1];
@@ -50,8 +51,7 @@ int cmdInfo(int argc, char **argv)
 	stat(path.c_str(), &st);
 	std::printf("file: %s (%lld bytes)\n", path.c_str(), (long long)st.st_size);
 	std::printf("profile: %s\n", reader.profile().c_str());
-	std::printf("state: %s\n", reader.truncated() ? "TRUNCATED (read up to the last complete message)"
-						     : "complete");
+	std::printf("state: %s\n", recordingState(reader));
 	std::printf("messages: %llu\n", (unsigned long long)scan.messages);
 	std::printf("duration_s: %s\n",
 		    formatSeconds(scan.last_log_time_ns - scan.first_log_time_ns).c_str());
@@ -74,15 +74,10 @@ int cmdInfo(int argc, char **argv)
 	std::printf("metadata:\n");
 	for (const auto &[name, kv] : reader.metadata())
 		printMetadataLine(name, kv);
-	if (reader.stats().crc_errors || reader.stats().undecodable_bytes)
-		std::printf("damage: %llu CRC errors, %llu undecodable bytes\n",
-			    (unsigned long long)reader.stats().crc_errors,
-			    (unsigned long long)reader.stats().undecodable_bytes);
-	if (ret < 0) {
+	printDamage(stdout, reader);
+	if (ret < 0)
 		std::fprintf(stderr, "bridgebox info: %s: read error: %s\n", path.c_str(), bb_strerror(ret));
-		return kExitFailure;
-	}
-	return kExitOk;
+	return recordingExitCode(reader, scan.messages, ret);
 }
 
 } // namespace bb::app

@@ -77,10 +77,12 @@ int cmdRecord(int argc, char **argv)
 	RecordResult result;
 	const int ret = runRecorder(cfg, ro, &g_stop, &result, std::cerr);
 	for (const PortStats &p : result.ports)
-		std::printf("%s: %llu bytes in %llu reads%s, %llu reopens, %llu failed opens\n",
+		std::printf("%s: %llu bytes in %llu reads%s, %llu reopens, %llu failed opens; %llu sentences framed, "
+			    "%llu decoded, %llu rejected, %llu GNSS fixes\n",
 			    p.name.c_str(), (unsigned long long)p.bytes, (unsigned long long)p.reads,
 			    p.is_file ? " (file source)" : "", (unsigned long long)p.reopens,
-			    (unsigned long long)p.open_failures);
+			    (unsigned long long)p.open_failures, (unsigned long long)p.sentences,
+			    (unsigned long long)p.decoded, (unsigned long long)p.rejected, (unsigned long long)p.fixes);
 	if (result.imu.configured)
 		std::printf("imu: %llu samples in %llu FIFO reads (%llu bytes), %llu lost, %llu bus errors; %s\n",
 			    (unsigned long long)result.imu.samples, (unsigned long long)result.imu.bursts,

@@ -1,23 +1,27 @@
 // SPDX-License-Identifier: MIT
-// bridgebox replay FILE.mcap: feeds a recording's raw channels through the
-// same parsing code as live data, as fast as possible or at recorded speed.
-// The summary on stdout depends only on the recording (a golden for tests);
-// wall-clock figures go to stderr.
+// bridgebox replay FILE.mcap: a recording through the box's own path, the
+// one RecordingRouter and the Pipeline (the input layer, the filter, the
+// targets; with --out the overlay and its renderer), as fast as possible or
+// at recorded speed. The summary on stdout depends only on the recording (a
+// golden for tests); wall-clock figures go to stderr. What the reader lost
+// is reported; exit 0 clean, 1 damaged, 2 nothing readable.
 #include "cli.h"
 #include "recording_scan.h"
-#include "channel_decoder.h"
-#include "fusion_report.h"
-#include "fusion_replay.h"
 #include "replay_out.h"
 
 #include <bb/err.h>
+#include <bb/eval/fusion_eval.h>
+#include <bb/eval/fusion_report.h>
+#include <bb/ingest/recording_router.h>
 #include <bb/log/channels.h>
+#include <bb/pipeline/replay.h>
 #include <bb/time.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <fstream>
 #include <getopt.h>
 #include <iostream>
 #include <map>
@@ -41,7 +45,10 @@ const char kUsage[] =
 	"  --out DIR         run the whole pipeline (fusion, targets, overlay, render) and write\n"
 	"                    what the monitor would have shown: DIR/overlay.mp4, stills, summary.txt\n"
 	"  --still-every S   a PNG still every S seconds of the voyage (30)\n"
-	"  --palette P       day, dusk or night instead of the recording's\n";
+	"  --palette P       day, dusk or night instead of the recording's\n"
+	"  --pose-log FILE   every frame's pose, all digits (compare with `run --pose-log`)\n\n"
+	"Exit status: 0 the recording was clean, 1 it was damaged (cut, CRC errors: what\n"
+	"was lost is listed), 2 nothing was readable or the command line was wrong.\n";
 
 // Sleep until the recording's log time `t_ns` is due on the wall clock.
 void pace(uint64_t t_ns, uint64_t t0_log_ns, uint64_t t0_wall_ns, double rate)
@@ -52,6 +59,65 @@ void pace(uint64_t t_ns, uint64_t t0_log_ns, uint64_t t0_wall_ns, double rate)
 	ts.tv_nsec = (long)(due % BB_NS_PER_S);
 	while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
 	}
+}
+
+// Per configured input: what the one input layer made of its bytes.
+void printInputSummary(const mcap::Reader &reader, const ingest::RecordingRouter &router,
+		       const ingest::InputLayer &in, RecordingScan &scan, const Config &cfg)
+{
+	// The channels that carried each port (normally one).
+	std::map<std::pair<int, size_t>, ChannelTally> by_port;
+	std::map<std::pair<int, size_t>, std::string> topic;
+	for (const auto &[id, ch] : reader.channels()) {
+		ingest::RawInput proto;
+		if (!router.routeOf(id, &proto) ||
+		    (proto.kind != ingest::InputKind::kSerial && proto.kind != ingest::InputKind::kUdp))
+			continue;
+		const auto key = std::make_pair((int)proto.kind, (size_t)proto.port);
+		const ChannelTally &t = scan.per_channel[id];
+		by_port[key].messages += t.messages;
+		by_port[key].bytes += t.bytes;
+		topic[key] += (topic[key].empty() ? "" : ", ") + ch.topic;
+	}
+	auto port = [&](bool serial, size_t i, const ingest::NmeaSampler &d) {
+		const auto key = std::make_pair((int)(serial ? ingest::InputKind::kSerial : ingest::InputKind::kUdp), i);
+		const ChannelTally &ct = by_port[key];
+		const bb_nmea_counters &c = d.counters();
+		std::printf("%s %s (%s): %llu bytes in %llu %s, %llu sentences framed, %llu decoded, %llu fixes, "
+			    "%llu headings\n",
+			    serial ? "serial" : "udp", serial ? cfg.sensors.serial[i].name.c_str() : cfg.sensors.udp[i].name.c_str(),
+			    topic[key].empty() ? "no channel" : topic[key].c_str(), (unsigned long long)ct.bytes,
+			    (unsigned long long)ct.messages, serial ? "reads" : "datagrams",
+			    (unsigned long long)c.sentences_ok, (unsigned long long)c.decoded,
+			    (unsigned long long)d.fixes(), (unsigned long long)d.headings());
+		std::printf("  rejected: %llu bad checksum, %llu too long, %llu bad characters, %llu truncated, "
+			    "%llu bad tag block; %llu unknown talker, %llu proprietary, %llu unknown sentence, "
+			    "%llu malformed, %llu out of range; %llu bytes between sentences\n",
+			    (unsigned long long)c.bad_checksum, (unsigned long long)c.too_long,
+			    (unsigned long long)c.bad_characters, (unsigned long long)c.truncated,
+			    (unsigned long long)c.bad_tag_block, (unsigned long long)c.unknown_talker,
+			    (unsigned long long)c.proprietary, (unsigned long long)c.unknown_sentence,
+			    (unsigned long long)c.malformed, (unsigned long long)c.out_of_range,
+			    (unsigned long long)c.bytes_discarded);
+		for (const auto &[type, n] : d.sentences())
+			std::printf("  %-8s %llu\n", type.c_str(), (unsigned long long)n);
+		for (const auto &[type, n] : d.aisTypes())
+			std::printf("  AIS %-4d %llu\n", type, (unsigned long long)n);
+		if (d.aisRejected())
+			std::printf("  AIS rejected %llu\n", (unsigned long long)d.aisRejected());
+	};
+	for (size_t i = 0; i < in.serialPorts(); i++)
+		port(true, i, in.serial(i));
+	for (size_t i = 0; i < in.udpPorts(); i++)
+		port(false, i, in.udp(i));
+	const ingest::ImuInputCounters &imu = in.imu();
+	if (imu.configured)
+		std::printf("imu: %llu bursts, %llu bytes, %llu samples, %llu bursts rejected\n",
+			    (unsigned long long)imu.bursts, (unsigned long long)imu.bytes,
+			    (unsigned long long)imu.samples, (unsigned long long)imu.rejected_bursts);
+	for (const auto &[id, u] : router.unrouted())
+		std::printf("not replayed: %s: %s (%llu messages)\n", u.topic.c_str(), u.why.c_str(),
+			    (unsigned long long)u.messages);
 }
 
 } // namespace
@@ -66,11 +132,12 @@ int cmdReplay(int argc, char **argv)
 		{"out", required_argument, nullptr, 'O'},
 		{"still-every", required_argument, nullptr, 'E'},
 		{"palette", required_argument, nullptr, 'P'},
+		{"pose-log", required_argument, nullptr, 'L'},
 		{"help", no_argument, nullptr, 'h'},
 		{nullptr, 0, nullptr, 0},
 	};
 	double rate = 0.0; // 0: as fast as possible
-	std::string report_dir;
+	std::string report_dir, pose_log_path;
 	ReplayOutOptions out_opts;
 	double settle_s = 60.0;
 	int c;
@@ -95,6 +162,9 @@ int cmdReplay(int argc, char **argv)
 			break;
 		case 'R':
 			report_dir = optarg;
+			break;
+		case 'L':
+			pose_log_path = optarg;
 			break;
 		case 'O':
 			out_opts.dir = optarg;
@@ -132,101 +202,138 @@ int cmdReplay(int argc, char **argv)
 	if (ret < 0)
 		return kExitBadInput;
 
+	// The configuration the recording was made with: which ports, their
+	// framing, the installation. Without one (another tool's file) the
+	// defaults, with a port for each channel's `input`.
+	Config cfg;
+	std::string why;
+	const int cfg_ret = ingest::recordedConfig(reader.metadata(), &cfg, &why);
+	if (cfg_ret < 0 && (!report_dir.empty() || !out_opts.dir.empty() || cfg_ret == -EINVAL)) {
+		std::fprintf(stderr, "bridgebox replay: %s: cannot run the box's path: %s\n", path.c_str(), why.c_str());
+		return kExitBadInput;
+	}
+	if (cfg_ret < 0)
+		cfg = ingest::configFromChannels(reader.channels());
+
+	std::unique_ptr<pipeline::FrameRenderer> renderer;
+	if (!out_opts.dir.empty() && prepareReplayOut(cfg, out_opts, &renderer, std::cerr) < 0)
+		return kExitFailure;
+	pipeline::Pipeline p(cfg, std::move(renderer));
+	if (out_opts.palette >= 0)
+		p.setPalette(out_opts.palette);
+	std::unique_ptr<output::VideoStillSink> sink;
 	if (!out_opts.dir.empty()) {
-		// The whole pipeline: a pass of its own over the recording.
-		ret = replayToOutput(reader, path, out_opts, std::cerr);
-		if (ret < 0)
-			return ret == -EINVAL ? kExitBadInput : kExitFailure;
-		std::printf("replay: %s -> %s/overlay.mp4, %s/summary.txt\n", path.c_str(), out_opts.dir.c_str(),
-			    out_opts.dir.c_str());
-		return kExitOk;
+		output::VideoStillOptions vo;
+		vo.dir = out_opts.dir;
+		vo.fps = out_opts.fps > 0 ? out_opts.fps : cfg.sensors.camera.fps_hz;
+		vo.still_every_s = out_opts.still_every_s;
+		sink = std::make_unique<output::VideoStillSink>(vo);
+		p.addSink(sink.get());
 	}
-	std::unique_ptr<FusionReplay> fusion;
-	if (!report_dir.empty()) {
-		fusion = std::make_unique<FusionReplay>();
-		std::string why;
-		if (!fusion->init(reader, &why)) {
-			std::fprintf(stderr, "bridgebox replay: %s: cannot run the filter: %s\n", path.c_str(), why.c_str());
-			return kExitBadInput;
+	std::ofstream pose_log;
+	if (!pose_log_path.empty()) {
+		pose_log.open(pose_log_path);
+		if (!pose_log) {
+			std::fprintf(stderr, "bridgebox replay: %s: cannot write\n", pose_log_path.c_str());
+			return kExitFailure;
 		}
+		p.setPoseLog(&pose_log);
 	}
-	std::map<uint16_t, ChannelDecoder> serial;
-	uint64_t t0_log = 0, skipped = 0;
+	std::unique_ptr<eval::TruthEvaluator> truth;
+	if (!report_dir.empty()) {
+		std::string scenario_yaml;
+		for (const auto &[name, kv] : reader.metadata())
+			if (name == rec::kScenarioMetadata && kv.count("yaml"))
+				scenario_yaml = kv.at("yaml");
+		truth = std::make_unique<eval::TruthEvaluator>(cfg, scenario_yaml);
+	}
+
+	ingest::RecordingRouter router(cfg);
+	RecordingScan scan;
+	ReplayTiming timing;
+	uint64_t t0_log = 0, t_frame0 = 0;
 	bool first = true;
 	const uint64_t t0_wall = bb_time_monotonic_ns();
-	RecordingScan scan;
-	ret = scanRecording(reader, &scan, [&](const mcap::Message &m) {
+	pipeline::ReplayHooks hooks;
+	hooks.before = [&](const mcap::Message &m) {
+		tallyMessage(&scan, m);
 		if (first) {
 			t0_log = m.log_time_ns;
 			first = false;
 		}
 		if (rate > 0.0 && m.log_time_ns > t0_log)
 			pace(m.log_time_ns, t0_log, t0_wall, rate);
-		if (fusion)
-			fusion->onMessage(m);
-		const auto ch = reader.channels().find(m.channel_id);
-		if (ch != reader.channels().end() && (ch->second.message_encoding == rec::kSerialEncoding ||
-						      ch->second.message_encoding == rec::kUdpEncoding))
-			serial[m.channel_id].feed(m.data.data(), m.data.size(), m.log_time_ns);
-		else
-			skipped++;
-	});
+		if (truth)
+			truth->onMessage(m, reader, p.fusion());
+		t_frame0 = bb_time_monotonic_ns();
+	};
+	hooks.after = [&](const mcap::Message &m, const ingest::RawInput *in) {
+		if (!in || in->kind != ingest::InputKind::kFrame || !sink)
+			return;
+		const double ms = (double)(bb_time_monotonic_ns() - t_frame0) * 1e-6;
+		timing.frame_ms_sum += ms;
+		timing.frame_ms_max = std::max(timing.frame_ms_max, ms);
+		// Capture to present: exposure midpoint to the buffer's arrival
+		// (recorded), plus what this machine took to draw it.
+		const double e2e = ((double)m.publish_time_ns - (double)m.log_time_ns) * 1e-6 + ms;
+		timing.e2e_ms_sum += e2e;
+		timing.e2e_ms_max = std::max(timing.e2e_ms_max, e2e);
+		timing.frames++;
+	};
+	ret = pipeline::replayRecording(reader, p, router, hooks);
+	p.flush();
 	const uint64_t wall_ns = bb_time_monotonic_ns() - t0_wall;
+	timing.wall_s = (double)wall_ns * 1e-9;
 
-	std::printf("replay: %s (%s)\n", path.c_str(), reader.truncated() ? "TRUNCATED" : "complete");
+	std::printf("replay: %s (%s)\n", path.c_str(), recordingState(reader));
 	std::printf("messages: %llu over %s s of log time\n", (unsigned long long)scan.messages,
 		    formatSeconds(scan.last_log_time_ns - scan.first_log_time_ns).c_str());
-	for (const auto &[id, d] : serial) {
-		const ChannelTally &ct = scan.per_channel[id];
-		const bb_nmea_counters &c = d.nmea();
-		std::printf("%s: %llu bytes in %llu reads, %llu sentences framed, %llu decoded\n",
-			    reader.channels().at(id).topic.c_str(), (unsigned long long)ct.bytes,
-			    (unsigned long long)ct.messages, (unsigned long long)c.sentences_ok,
-			    (unsigned long long)c.decoded);
-		std::printf("  rejected: %llu bad checksum, %llu too long, %llu bad characters, %llu truncated, "
-			    "%llu bad tag block; %llu unknown talker, %llu proprietary, %llu unknown sentence, "
-			    "%llu malformed, %llu out of range; %llu bytes between sentences\n",
-			    (unsigned long long)c.bad_checksum, (unsigned long long)c.too_long,
-			    (unsigned long long)c.bad_characters, (unsigned long long)c.truncated,
-			    (unsigned long long)c.bad_tag_block, (unsigned long long)c.unknown_talker,
-			    (unsigned long long)c.proprietary, (unsigned long long)c.unknown_sentence,
-			    (unsigned long long)c.malformed, (unsigned long long)c.out_of_range,
-			    (unsigned long long)c.bytes_discarded);
-		for (const auto &[type, n] : d.sentences())
-			std::printf("  %-8s %llu\n", type.c_str(), (unsigned long long)n);
-		for (const auto &[type, n] : d.aisTypes())
-			std::printf("  AIS %-4d %llu\n", type, (unsigned long long)n);
-		if (d.aisRejected())
-			std::printf("  AIS rejected %llu\n", (unsigned long long)d.aisRejected());
+	std::printf("configuration: %s\n", cfg_ret == 0 ? "as recorded (bb.config)"
+						       : "none recorded: defaults, a port for each channel's input");
+	printInputSummary(reader, router, p.inputs(), scan, cfg);
+	const fusion::FusionStatus &st = p.fusion().status();
+	std::printf("fusion: %llu IMU samples, %llu GNSS fixes (%llu fused, %llu rejected), %llu headings "
+		    "(%llu fused, %llu rejected); final %s %s\n",
+		    (unsigned long long)p.stats().imu_samples, (unsigned long long)p.stats().gnss_fixes,
+		    (unsigned long long)st.gnss.fused, (unsigned long long)st.gnss.rejected,
+		    (unsigned long long)p.stats().headings, (unsigned long long)st.heading.fused,
+		    (unsigned long long)st.heading.rejected, fusion::modeName(st.mode),
+		    fusion::reasonsText(st.reasons).c_str());
+	std::printf("targets: %llu AIS reports\n", (unsigned long long)p.stats().ais_reports);
+	printDamage(stdout, reader);
+
+	int rc = recordingExitCode(reader, scan.messages, ret);
+	if (ret < 0 && ret != -EBADMSG)
+		std::fprintf(stderr, "bridgebox replay: %s: %s\n", path.c_str(), bb_strerror(ret));
+	if (sink) {
+		sink->close();
+		if (!sink->error().empty())
+			std::fprintf(stderr, "bridgebox replay: %s\n", sink->error().c_str());
+		if (writeReplayOutSummary(path, out_opts, cfg, p, *sink, timing) < 0) {
+			std::fprintf(stderr, "bridgebox replay: %s/summary.txt: cannot write\n", out_opts.dir.c_str());
+			rc = std::max(rc, kExitFailure);
+		}
+		std::printf("out: %s/overlay.mp4 (%lld frames), %s/summary.txt\n", out_opts.dir.c_str(),
+			    (long long)sink->frames(), out_opts.dir.c_str());
 	}
-	if (skipped)
-		std::printf("other channels: %llu messages not replayed yet\n", (unsigned long long)skipped);
-	if (fusion) {
-		const FusionReplayResult fr = fusion->finish();
-		const fusion::FusionStatus &st = fr.status;
-		std::printf("fusion: %llu IMU samples, %llu GNSS fixes (%llu fused, %llu rejected), %llu headings "
-			    "(%llu fused, %llu rejected); final %s %s\n",
-			    (unsigned long long)fr.imu_samples, (unsigned long long)fr.gnss_fixes,
-			    (unsigned long long)st.gnss.fused, (unsigned long long)st.gnss.rejected,
-			    (unsigned long long)fr.headings, (unsigned long long)st.heading.fused,
-			    (unsigned long long)st.heading.rejected, fusion::modeName(st.mode),
-			    fusion::reasonsText(st.reasons).c_str());
+	if (truth) {
+		eval::FusionReplayResult &fr = truth->result();
+		fr.has_truth = truth->hasTruth();
+		fr.status = st;
+		fr.imu_samples = p.stats().imu_samples;
+		fr.gnss_fixes = p.stats().gnss_fixes;
+		fr.headings = p.stats().headings;
 		if (!fr.has_truth) {
 			std::fprintf(stderr, "bridgebox replay: %s has no ground truth: no error report\n", path.c_str());
-		} else if ((ret = writeFusionReport(report_dir, fr, settle_s, std::cerr)) < 0) {
+		} else if ((ret = eval::writeFusionReport(report_dir, fr, settle_s, std::cerr)) < 0) {
 			std::fprintf(stderr, "bridgebox replay: %s: %s\n", report_dir.c_str(), bb_strerror(ret));
-			return kExitFailure;
+			rc = std::max(rc, kExitFailure);
 		}
 	}
-	const double wall_s = (double)wall_ns / 1e9;
 	const double log_s = (double)(scan.last_log_time_ns - scan.first_log_time_ns) / 1e9;
 	std::fprintf(stderr, "replayed %.3f s of log time in %.3f s of wall time (%.0fx)\n", log_s,
-		     wall_s, wall_s > 0 ? log_s / wall_s : 0.0);
-	if (ret < 0) {
-		std::fprintf(stderr, "bridgebox replay: %s: read error: %s\n", path.c_str(), bb_strerror(ret));
-		return kExitFailure;
-	}
-	return kExitOk;
+		     timing.wall_s, timing.wall_s > 0 ? log_s / timing.wall_s : 0.0);
+	return rc;
 }
 
 } // namespace bb::app

@@ -14,17 +14,15 @@
 #include <bb/capture/frame_codec.h>
 #include <bb/config/config.h>
 #include <bb/err.h>
-#include <bb/output/video_writer.h>
+#include <bb/output/video_still_sink.h>
 #include <bb/pipeline/pipeline.h>
 #include <bb/time.h>
-
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <getopt.h>
 #include <iostream>
 #include <sys/stat.h>
@@ -43,6 +41,7 @@ const char kUsage[] =
 	"  --duration S    stop after S seconds (tests); default: until SIGINT/SIGTERM\n"
 	"  --display D     instead of outputs.display.backend\n"
 	"  --out DIR       also write DIR/run.mp4 and a still every 10 s\n"
+	"  --pose-log FILE every frame's pose, all digits (compare with `replay --pose-log`)\n"
 	"SIGHUP reloads the configuration file (a bad file is rejected, the old one stays);\n"
 	"SIGUSR1 switches the palette day -> dusk -> night -> day.\n";
 
@@ -53,45 +52,12 @@ void onSignal(int sig)
 	g_signal = sig;
 }
 
-class RunVideoSink : public pipeline::PictureSink
-{
-public:
-	explicit RunVideoSink(std::string dir) : dir_(std::move(dir)) {}
-	int picture(const uint8_t *rgb, int w, int h, uint64_t t_ns) override
-	{
-		if (!open_) {
-			const int ret = video_.open(dir_ + "/run.mp4", w, h, fps_);
-			if (ret < 0)
-				return ret;
-			open_ = true;
-			t0_ = t_ns;
-		}
-		if ((double)(t_ns - t0_) * 1e-9 >= next_still_s_) {
-			cv::Mat img(h, w, CV_8UC3, const_cast<uint8_t *>(rgb)), bgr;
-			cv::cvtColor(img, bgr, cv::COLOR_RGB2BGR);
-			char name[64];
-			std::snprintf(name, sizeof name, "/run-%03.0fs.png", next_still_s_);
-			cv::imwrite(dir_ + name, bgr);
-			next_still_s_ += 10;
-		}
-		return video_.write(rgb, w * 3);
-	}
-	void setFps(double fps) { fps_ = fps; }
-	int close() { return video_.close(); }
-
-private:
-	std::string dir_;
-	output::VideoWriter video_;
-	bool open_ = false;
-	double fps_ = 10, next_still_s_ = 0;
-	uint64_t t0_ = 0;
-};
-
 struct RunOptions {
 	std::string config_path;
 	double duration_s = 0;
 	std::string display; // "" = from the config
 	std::string out_dir;
+	std::string pose_log;
 };
 
 // One run with one configuration. Returns 0 when stopped, 1 when a valid new
@@ -116,12 +82,21 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 			renderer.reset(); // fusion and outputs go on without a picture
 	}
 	pipeline::Pipeline p(*cfg, std::move(renderer));
-	std::unique_ptr<RunVideoSink> video;
+	std::unique_ptr<output::VideoStillSink> video;
 	if (!o.out_dir.empty()) {
 		mkdir(o.out_dir.c_str(), 0755);
-		video = std::make_unique<RunVideoSink>(o.out_dir);
-		video->setFps(cfg->sensors.camera.fps_hz);
+		output::VideoStillOptions vo;
+		vo.dir = o.out_dir;
+		vo.name = "run";
+		vo.fps = cfg->sensors.camera.fps_hz;
+		vo.still_every_s = 10;
+		video = std::make_unique<output::VideoStillSink>(vo);
 		p.addSink(video.get());
+	}
+	std::ofstream pose_log;
+	if (!o.pose_log.empty()) {
+		pose_log.open(o.pose_log);
+		p.setPoseLog(&pose_log);
 	}
 	RunRecorder recording;
 	recording.open(*cfg, o.config_path, std::cerr);
@@ -136,6 +111,8 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 	double latency_ms_max = 0, latency_ms_sum = 0;
 	int result = 0;
 	CameraFrameCopy frame;
+	// Signals are handled from here on; scripts wait for this line.
+	std::fprintf(stderr, "run: running\n");
 	while (true) {
 		const int sig = g_signal.exchange(0);
 		if (sig == SIGINT || sig == SIGTERM)
@@ -158,23 +135,16 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 		const uint64_t now = bb_time_monotonic_ns();
 		if (t_end_ns && now >= t_end_ns)
 			break;
+		// Recorded before it is fed: what the pipeline saw is what a
+		// replay of the recording will feed it, in the same order.
 		for (InputItem &it : inputs.take(10)) {
 			recording.item(it);
-			switch (it.kind) {
-			case InputItem::kSerial:
-				p.serialBytes(it.port, it.bytes.data(), it.bytes.size(), it.t_ns);
-				break;
-			case InputItem::kUdp:
-				p.udpDatagram(it.port, it.bytes.data(), it.bytes.size(), it.t_ns);
-				break;
-			case InputItem::kImu:
-				p.imuBurst(it.bytes.data(), it.bytes.size(), it.t_ns);
-				break;
-			}
+			p.input(it.raw());
 		}
 		int ret = 0;
 		if (inputs.takeFrame(&frame)) {
-			recording.frame(frame);
+			if (!recording.frame(frame))
+				recording.blankFrame(frame.frame.frame.hdr.t_meas_ns);
 			ret = p.frame(frame.frame);
 			const double ms = (double)(bb_time_monotonic_ns() - frame.frame.frame.hdr.t_meas_ns) * 1e-6;
 			latency_ms_max = std::max(latency_ms_max, ms);
@@ -182,9 +152,12 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 			frames++;
 		} else if (!inputs.hasCamera() && bb_time_monotonic_ns() >= next_blank) {
 			// No camera: the overlay alone, on the frame clock.
-			const uint64_t t = bb_time_monotonic_ns();
-			p.tick(t);
-			ret = p.blankFrame(t, w, h);
+			ingest::RawInput blank;
+			blank.kind = ingest::InputKind::kBlankFrame;
+			blank.t_ns = bb_time_monotonic_ns();
+			const uint64_t t = blank.t_ns;
+			recording.blankFrame(t);
+			ret = p.input(blank);
 			const double ms = (double)(bb_time_monotonic_ns() - t) * 1e-6;
 			latency_ms_max = std::max(latency_ms_max, ms);
 			latency_ms_sum += ms;
@@ -234,6 +207,7 @@ int cmdRun(int argc, char **argv)
 		{"duration", required_argument, nullptr, 'd'},
 		{"display", required_argument, nullptr, 'D'},
 		{"out", required_argument, nullptr, 'o'},
+		{"pose-log", required_argument, nullptr, 'L'},
 		{"help", no_argument, nullptr, 'h'},
 		{nullptr, 0, nullptr, 0},
 	};
@@ -256,6 +230,9 @@ int cmdRun(int argc, char **argv)
 			break;
 		case 'o':
 			o.out_dir = optarg;
+			break;
+		case 'L':
+			o.pose_log = optarg;
 			break;
 		default:
 			return usage(kUsage, c == 'h');

@@ -8,6 +8,7 @@
 #include <bb/config/config.h>
 #include <bb/err.h>
 #include <bb/log/channels.h>
+#include <bb/ingest/input_layer.h>
 #include <bb/log/mcap_writer.h>
 #include <bb/serial.h>
 #include <bb/udp.h>
@@ -100,6 +101,10 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 	if (ports.empty() && udps.empty() && !devices)
 		log << "record: the configuration has no inputs; recording the session only\n";
 
+	// The live counters: what the box's own input layer makes of the bytes
+	// as they are recorded (the same counts `replay` prints later).
+	ingest::InputLayer layer(cfg);
+	const ingest::InputLayer::Sinks no_sinks;
 	const uint64_t t_start = bb_time_monotonic_ns();
 	const uint64_t t_end = opts.duration_s > 0 ? t_start + (uint64_t)(opts.duration_s * 1e9) : 0;
 	uint64_t next_flush = t_start + BB_NS_PER_S;
@@ -140,11 +145,13 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 			break;
 		}
 
-		for (Port &p : ports) {
+		for (size_t i = 0; i < ports.size(); i++) {
+			Port &p = ports[i];
 			uint64_t t_rx = 0;
 			const int n = p.in->read(now, buf.data(), buf.size(), &t_rx, log);
 			if (n <= 0)
 				continue;
+			layer.feed({ingest::InputKind::kSerial, (uint16_t)i, t_rx, 0, buf.data(), (size_t)n}, no_sinks);
 			ret = writer.write(p.channel, t_rx, bb_time_monotonic_ns(), buf.data(), (size_t)n);
 			if (ret < 0) {
 				log << "record: write failed: " << bb_strerror(ret) << "\n";
@@ -153,12 +160,14 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 			}
 			result->messages++;
 		}
-		for (UdpInput &u : udps) {
+		for (size_t i = 0; i < udps.size(); i++) {
+			UdpInput &u = udps[i];
 			uint64_t t_rx = 0;
 			int n;
 			while (u.sock && !write_error && (n = bb_udp_read(u.sock, buf.data(), buf.size(), &t_rx)) >= 0) {
 				u.stats.bytes += (uint64_t)n;
 				u.stats.reads++;
+				layer.feed({ingest::InputKind::kUdp, (uint16_t)i, t_rx, 0, buf.data(), (size_t)n}, no_sinks);
 				ret = writer.write(u.channel, t_rx, t_rx, buf.data(), (size_t)n);
 				if (ret < 0) {
 					log << "record: write failed: " << bb_strerror(ret) << "\n";
@@ -167,6 +176,20 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 				}
 				result->messages++;
 			}
+		}
+		if (opts.progress) {
+			uint32_t open = 0;
+			uint64_t bytes = 0, failures = 0;
+			for (const Port &p : ports) {
+				open += p.in->isOpen();
+				bytes += p.in->stats().bytes;
+				failures += p.in->stats().open_failures;
+			}
+			opts.progress->ports_open = open;
+			opts.progress->serial_bytes = bytes;
+			opts.progress->open_failures = failures;
+			opts.progress->messages = result->messages;
+			opts.progress->passes++;
 		}
 		if (now >= next_flush && !write_error) {
 			// Bounded loss on power failure: close the chunk and sync.
@@ -179,12 +202,21 @@ int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<
 		}
 	}
 
-	for (Port &p : ports)
-		result->ports.push_back(p.in->stats());
+	layer.flush(no_sinks);
+	auto framing = [](PortStats ps, const ingest::NmeaSampler &d) {
+		const bb_nmea_counters &c = d.counters();
+		ps.sentences = c.sentences_ok;
+		ps.decoded = c.decoded;
+		ps.rejected = c.bad_checksum + c.too_long + c.bad_characters + c.truncated + c.bad_tag_block;
+		ps.fixes = d.fixes();
+		return ps;
+	};
+	for (size_t i = 0; i < ports.size(); i++)
+		result->ports.push_back(framing(ports[i].in->stats(), layer.serial(i)));
 	ports.clear();
-	for (UdpInput &u : udps) {
-		bb_udp_close(u.sock);
-		result->ports.push_back(u.stats);
+	for (size_t i = 0; i < udps.size(); i++) {
+		bb_udp_close(udps[i].sock);
+		result->ports.push_back(framing(udps[i].stats, layer.udp(i)));
 	}
 	imu.finish(result);
 	camera.finish(result);

@@ -19,6 +19,16 @@
 
 namespace bb::app {
 
+// What the recorder has done so far, for a test (or a status page) watching
+// it from another thread: tests wait for these instead of sleeping.
+struct RecordProgress {
+	std::atomic<uint64_t> passes{0};        // poll-loop passes completed
+	std::atomic<uint64_t> messages{0};      // messages written
+	std::atomic<uint64_t> serial_bytes{0};  // serial bytes written
+	std::atomic<uint32_t> ports_open{0};    // serial ports open at the last pass
+	std::atomic<uint64_t> open_failures{0}; // serial open attempts that failed
+};
+
 struct RecordOptions {
 	std::string out_path;
 	std::string config_path;      // for relative file-source paths and the bb.config record
@@ -27,6 +37,7 @@ struct RecordOptions {
 	// How the IMU's bus and the camera are opened; tests put models here.
 	std::function<int(const std::string &path, bb_i2c_bus *bus)> open_imu_bus;
 	std::function<std::unique_ptr<capture::FrameSource>(const CameraSensorConfig &, std::string *why)> open_camera;
+	RecordProgress *progress = nullptr; // updated once a pass when set
 };
 
 struct ImuStats {
@@ -48,6 +59,8 @@ struct PortStats {
 	uint64_t reopens = 0;     // times the device came back after vanishing
 	uint64_t open_failures = 0;
 	bool is_file = false;
+	// What the input layer made of the bytes (as `replay` will count them).
+	uint64_t sentences = 0, decoded = 0, rejected = 0, fixes = 0;
 };
 
 struct RecordResult {

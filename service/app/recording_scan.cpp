@@ -15,6 +15,16 @@ int scanRecording(mcap::Reader &reader, RecordingScan *scan,
 	int ret;
 
 	while ((ret = reader.next(&m)) > 0) {
+		tallyMessage(scan, m);
+		if (each)
+			each(m);
+	}
+	return ret;
+}
+
+void tallyMessage(RecordingScan *scan, const mcap::Message &m)
+{
+	{
 		ChannelTally &t = scan->per_channel[m.channel_id];
 		if (t.messages == 0)
 			t.first_log_time_ns = m.log_time_ns;
@@ -30,10 +40,45 @@ int scanRecording(mcap::Reader &reader, RecordingScan *scan,
 		if (m.log_time_ns > scan->last_log_time_ns)
 			scan->last_log_time_ns = m.log_time_ns;
 		scan->messages++;
-		if (each)
-			each(m);
 	}
-	return ret;
+}
+
+const char *recordingState(const mcap::Reader &reader)
+{
+	if (!reader.damaged())
+		return "complete";
+	const mcap::ReaderStats &s = reader.stats();
+	const bool only_cut = !s.crc_errors && !s.chunk_decode_errors && !s.bytes_skipped && !s.resyncs &&
+			      reader.truncated();
+	return only_cut ? "TRUNCATED" : "DAMAGED";
+}
+
+void printDamage(FILE *out, const mcap::Reader &reader)
+{
+	if (!reader.damaged())
+		return;
+	const mcap::ReaderStats &s = reader.stats();
+	bool unknown = false;
+	for (const mcap::Damage &d : reader.damage())
+		unknown = unknown || (d.bytes > 0 && d.messages_lost < 0);
+	std::fprintf(out, "damage: %llu CRC errors, %llu chunks undecodable, %llu resyncs, %llu bytes skipped, "
+			  "%llu bytes undecodable; %llu messages lost%s%s\n",
+		     (unsigned long long)s.crc_errors, (unsigned long long)s.chunk_decode_errors,
+		     (unsigned long long)s.resyncs, (unsigned long long)s.bytes_skipped,
+		     (unsigned long long)s.undecodable_bytes, (unsigned long long)s.messages_lost,
+		     unknown ? " and an unknown number more" : "", reader.truncated() ? "; the file is cut" : "");
+	if (reader.expectedMessages() >= 0)
+		std::fprintf(out, "damage: %llu of the %lld messages the summary lists were read\n",
+			     (unsigned long long)s.messages, (long long)reader.expectedMessages());
+	for (const mcap::Damage &d : reader.damage())
+		std::fprintf(out, "damage: %s\n", mcap::describeDamage(d).c_str());
+}
+
+int recordingExitCode(const mcap::Reader &reader, uint64_t messages, int read_ret)
+{
+	if (messages == 0 && (reader.damaged() || read_ret < 0))
+		return 2;
+	return reader.damaged() || read_ret < 0 ? 1 : 0;
 }
 
 int openRecording(mcap::Reader &reader, const std::string &path, const char *cmd)

@@ -6,6 +6,7 @@
 #include <bb/log/mcap_reader.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <string>
@@ -34,6 +35,17 @@ int openRecording(mcap::Reader &reader, const std::string &path, const char *cmd
 // `each` (if set). Returns 0, or the reader's negative errno.
 int scanRecording(mcap::Reader &reader, RecordingScan *scan,
 		  const std::function<void(const mcap::Message &)> &each = {});
+// Tally one message.
+void tallyMessage(RecordingScan *scan, const mcap::Message &m);
+
+// What the reader lost, one line each ("damage: ..."), to `out`; nothing
+// for a clean file. Every command that reads a recording prints it.
+void printDamage(FILE *out, const mcap::Reader &reader);
+// "complete", "TRUNCATED" or "DAMAGED".
+const char *recordingState(const mcap::Reader &reader);
+// The exit code of a command that read a recording (docs/RECORDING.md):
+// 0 clean, 1 it read a damaged (cut, corrupt) file, 2 nothing was readable.
+int recordingExitCode(const mcap::Reader &reader, uint64_t messages, int read_ret);
 
 // "12.345" seconds with millisecond precision.
 std::string formatSeconds(uint64_t ns);

@@ -43,7 +43,8 @@ void addRecordingMetadata(mcap::Writer &w, const Config &cfg, const std::string 
 int addSerialChannel(mcap::Writer &w, const SerialPortConfig &c)
 {
 	return w.addChannel(rec::serialTopic(c.name), rec::kSerialEncoding, 0,
-			    {{"device", c.device},
+			    {{"input", c.name},
+			     {"device", c.device},
 			     {"baud_bd", std::to_string(c.baud_bd)},
 			     {"data_bits", std::to_string(c.data_bits)},
 			     {"parity", enumName(c.parity)},
@@ -55,7 +56,8 @@ int addSerialChannel(mcap::Writer &w, const SerialPortConfig &c)
 int addUdpChannel(mcap::Writer &w, const UdpInputConfig &c)
 {
 	return w.addChannel(rec::udpTopic(c.name), rec::kUdpEncoding, 0,
-			    {{"bind_address", c.bind_address},
+			    {{"input", c.name},
+			     {"bind_address", c.bind_address},
 			     {"port", std::to_string(c.port)},
 			     {"role", enumName(c.role)},
 			     {"latency_ms", std::to_string(c.latency_ms)}});
@@ -64,7 +66,8 @@ int addUdpChannel(mcap::Writer &w, const UdpInputConfig &c)
 int addImuChannel(mcap::Writer &w, const ImuConfig &c)
 {
 	return w.addChannel(rec::imuTopic("imu0"), rec::kImuFifoEncoding, 0,
-			    {{"chip", enumName(c.chip)},
+			    {{"input", "imu"},
+			     {"chip", enumName(c.chip)},
 			     {"odr_hz", std::to_string(c.odr_hz)},
 			     {"accel_range_g", std::to_string(c.accel_range_g)},
 			     {"gyro_range_dps", std::to_string(c.gyro_range_dps)},
@@ -76,7 +79,8 @@ int addImuChannel(mcap::Writer &w, const ImuConfig &c)
 int addCameraChannel(mcap::Writer &w, const CameraSensorConfig &c)
 {
 	return w.addChannel(rec::cameraTopic("cam0"), rec::kFrameEncoding, 0,
-			    {{"backend", enumName(c.backend)},
+			    {{"input", "camera"},
+			     {"backend", enumName(c.backend)},
 			     {"device", c.device},
 			     {"record_format", enumName(c.record_format)},
 			     {"jpeg_quality", std::to_string(c.record_jpeg_quality)}});

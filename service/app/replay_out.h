@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
-// `replay --out DIR`: the recording through the whole pipeline, as the
-// monitor would have shown it: DIR/overlay.mp4, stills (DIR/still-*.png),
-// DIR/summary.txt.
+// `replay --out DIR`: what the monitor would have shown, as files:
+// DIR/overlay.mp4, stills (DIR/overlay-*.png), DIR/summary.txt. The replay
+// itself is cmd_replay's one loop; this is the renderer and the summary.
 #pragma once
 
-#include <bb/log/mcap_reader.h>
+#include <bb/output/video_still_sink.h>
+#include <bb/pipeline/pipeline.h>
 
+#include <memory>
 #include <ostream>
 #include <string>
 
@@ -18,8 +20,18 @@ struct ReplayOutOptions {
 	double fps = 0;            // video frame rate; 0: the camera's
 };
 
-// Returns 0, or -errno (no configuration, no EGL, cannot write DIR); `log`
-// says why. The summary on stdout is deterministic for a recording.
-int replayToOutput(mcap::Reader &reader, const std::string &path, const ReplayOutOptions &o, std::ostream &log);
+// The GLES renderer at the installation's image size, and DIR created.
+// Returns 0 or -errno with `log` saying why (no EGL, cannot create DIR).
+int prepareReplayOut(const Config &cfg, const ReplayOutOptions &o, std::unique_ptr<pipeline::FrameRenderer> *renderer,
+		     std::ostream &log);
+
+struct ReplayTiming {
+	double frame_ms_sum = 0, frame_ms_max = 0, e2e_ms_sum = 0, e2e_ms_max = 0, wall_s = 0;
+	uint64_t frames = 0;
+};
+
+// DIR/summary.txt. Returns 0 or -EIO.
+int writeReplayOutSummary(const std::string &path, const ReplayOutOptions &o, const Config &cfg,
+			  const pipeline::Pipeline &p, const output::VideoStillSink &out, const ReplayTiming &t);
 
 } // namespace bb::app

@@ -121,7 +121,7 @@ void RunInputs::serialThread(size_t port)
 		uint64_t t_rx = 0;
 		const int n = in.read(bb_time_monotonic_ns(), buf.data(), buf.size(), &t_rx, local);
 		if (n > 0)
-			push({InputItem::kSerial, port, t_rx, std::vector<uint8_t>(buf.begin(), buf.begin() + n)});
+			push({ingest::InputKind::kSerial, (uint16_t)port, t_rx, std::vector<uint8_t>(buf.begin(), buf.begin() + n)});
 		if (!local.str().empty()) {
 			std::lock_guard<std::mutex> l(log_mutex_);
 			log_ << local.str();
@@ -150,7 +150,7 @@ void RunInputs::udpThread(size_t port)
 		uint64_t t_rx;
 		int n;
 		while ((n = bb_udp_read(u, buf.data(), buf.size(), &t_rx)) >= 0)
-			push({InputItem::kUdp, port, t_rx, std::vector<uint8_t>(buf.begin(), buf.begin() + n)});
+			push({ingest::InputKind::kUdp, (uint16_t)port, t_rx, std::vector<uint8_t>(buf.begin(), buf.begin() + n)});
 	}
 	bb_udp_close(u);
 }
@@ -182,7 +182,7 @@ void RunInputs::imuThread()
 		const uint64_t now = bb_time_monotonic_ns();
 		bb_imu_poll(imu, now, samples.data(), samples.size(), burst.get());
 		if (burst->len)
-			push({InputItem::kImu, 0, burst->t_read_ns, std::vector<uint8_t>(burst->bytes, burst->bytes + burst->len)});
+			push({ingest::InputKind::kImu, 0, burst->t_read_ns, std::vector<uint8_t>(burst->bytes, burst->bytes + burst->len)});
 		const uint64_t next = schedule.next(imu, now);
 		const uint64_t t = bb_time_monotonic_ns();
 		if (next > t)

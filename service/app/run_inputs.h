@@ -9,6 +9,7 @@
 
 #include <bb/capture/frame_source.h>
 #include <bb/config/config_types.h>
+#include <bb/ingest/raw_input.h>
 
 #include <atomic>
 #include <condition_variable>
@@ -23,11 +24,24 @@
 
 namespace bb::app {
 
+// A raw input as an input thread read it; the bytes are owned here until
+// the main thread has fed and recorded them.
 struct InputItem {
-	enum Kind { kSerial, kUdp, kImu } kind = kSerial;
-	size_t port = 0;
+	ingest::InputKind kind = ingest::InputKind::kSerial;
+	uint16_t port = 0;
 	uint64_t t_ns = 0;
 	std::vector<uint8_t> bytes;
+
+	ingest::RawInput raw() const
+	{
+		ingest::RawInput in;
+		in.kind = kind;
+		in.port = port;
+		in.t_ns = t_ns;
+		in.data = bytes.data();
+		in.len = bytes.size();
+		return in;
+	}
 };
 
 struct CameraFrameCopy {

@@ -4,6 +4,7 @@
 #include "recording_setup.h"
 
 #include <bb/err.h>
+#include <bb/ingest/recording_router.h>
 #include <bb/time.h>
 
 #include <cerrno>
@@ -46,6 +47,7 @@ int RunRecorder::open(const Config &cfg, const std::string &config_path, std::os
 		eo.jpeg_quality = cam.record_jpeg_quality;
 		enc_ = std::make_unique<capture::FrameEncoder>(eo);
 	}
+	blank_ch_ = w_.addChannel("/run/blank-frames", ingest::kBlankFrameEncoding, 0, {{"input", "frame-clock"}});
 	open_ = true;
 	next_flush_ns_ = bb_time_monotonic_ns() + BB_NS_PER_S;
 	log << "run: recording to " << path_ << "\n";
@@ -64,11 +66,11 @@ void RunRecorder::item(const InputItem &it)
 	if (!open_)
 		return;
 	int ch = -1;
-	if (it.kind == InputItem::kSerial && it.port < serial_ch_.size())
+	if (it.kind == ingest::InputKind::kSerial && it.port < serial_ch_.size())
 		ch = serial_ch_[it.port];
-	else if (it.kind == InputItem::kUdp && it.port < udp_ch_.size())
+	else if (it.kind == ingest::InputKind::kUdp && it.port < udp_ch_.size())
 		ch = udp_ch_[it.port];
-	else if (it.kind == InputItem::kImu)
+	else if (it.kind == ingest::InputKind::kImu)
 		ch = imu_ch_;
 	if (ch <= 0)
 		return;
@@ -79,12 +81,24 @@ void RunRecorder::item(const InputItem &it)
 		messages_++;
 }
 
-void RunRecorder::frame(const CameraFrameCopy &f)
+bool RunRecorder::frame(const CameraFrameCopy &f)
 {
 	if (!open_ || cam_ch_ <= 0 || !enc_ || enc_->encode(f.frame, &msg_) < 0)
-		return;
+		return false;
 	const int ret = w_.write((uint16_t)cam_ch_, f.frame.frame.hdr.t_meas_ns, f.frame.frame.hdr.t_rx_ns, msg_.data(),
 				 msg_.size());
+	if (ret < 0)
+		fail(ret);
+	else
+		messages_++;
+	return ret >= 0;
+}
+
+void RunRecorder::blankFrame(uint64_t t_ns)
+{
+	if (!open_ || blank_ch_ <= 0)
+		return;
+	const int ret = w_.write((uint16_t)blank_ch_, t_ns, t_ns, nullptr, 0);
 	if (ret < 0)
 		fail(ret);
 	else

@@ -24,7 +24,11 @@ public:
 	// -errno (the file cannot be created: run goes on without recording).
 	int open(const Config &cfg, const std::string &config_path, std::ostream &log);
 	void item(const InputItem &it);
-	void frame(const CameraFrameCopy &f);
+	// True when the frame was recorded (false: not recording frames).
+	bool frame(const CameraFrameCopy &f);
+	// A frame drawn without a recorded picture (no camera, or the camera
+	// not recorded): its time, so that a replay draws and advances alike.
+	void blankFrame(uint64_t t_ns);
 	void tick(uint64_t now_ns);
 	int close();
 	bool active() const { return open_; }
@@ -38,7 +42,7 @@ private:
 	std::string path_;
 	mcap::Writer w_;
 	std::vector<int> serial_ch_, udp_ch_;
-	int imu_ch_ = -1, cam_ch_ = -1;
+	int imu_ch_ = -1, cam_ch_ = -1, blank_ch_ = -1;
 	std::unique_ptr<capture::FrameEncoder> enc_;
 	std::vector<uint8_t> msg_;
 	uint64_t next_flush_ns_ = 0, messages_ = 0;

@@ -32,6 +32,7 @@ public:
 	// the device went away or the file ended (already handled).
 	int read(uint64_t now_ns, uint8_t *buf, size_t cap, uint64_t *t_rx_ns, std::ostream &log);
 	bool finished() const { return finished_; }
+	bool isOpen() const { return dev_ != nullptr; }
 	const SerialPortConfig &config() const { return cfg_; }
 	const PortStats &stats() const { return stats_; }
 

@@ -104,6 +104,22 @@ const char *fixName(uint8_t q)
 	}
 }
 
+// %a: hexadecimal floating point, every bit of the double, so that two pose
+// streams compare equal only when they are.
+void logPose(std::ostream &o, uint64_t t_ns, const fusion::PoseEstimate &p)
+{
+	char b[640];
+	std::snprintf(b, sizeof b,
+		      "%llu %d %d p_e_es %a %a %a att %a %a %a sig_att %a %a %a sig_pos %a %a %a R_e_c %a %a %a %a %a %a "
+		      "%a %a %a\n",
+		      (unsigned long long)t_ns, p.valid ? 1 : 0, (int)p.mode, p.p_e_es_m.x(), p.p_e_es_m.y(),
+		      p.p_e_es_m.z(), p.roll_deg, p.pitch_deg, p.heading_deg, p.sigma_att_ned_deg.x(),
+		      p.sigma_att_ned_deg.y(), p.sigma_att_ned_deg.z(), p.sigma_pos_ned_m.x(), p.sigma_pos_ned_m.y(),
+		      p.sigma_pos_ned_m.z(), p.R_e_c(0, 0), p.R_e_c(0, 1), p.R_e_c(0, 2), p.R_e_c(1, 0), p.R_e_c(1, 1),
+		      p.R_e_c(1, 2), p.R_e_c(2, 0), p.R_e_c(2, 1), p.R_e_c(2, 2));
+	o << b;
+}
+
 } // namespace
 
 overlay::OverlaySettings overlaySettingsFromConfig(const Config &c)
@@ -146,7 +162,7 @@ CameraModel cameraModelFromConfig(const Config &c)
 }
 
 Pipeline::Pipeline(const Config &cfg, std::unique_ptr<FrameRenderer> renderer)
-	: cfg_(cfg), renderer_(std::move(renderer))
+	: cfg_(cfg), renderer_(std::move(renderer)), inputs_(cfg)
 {
 	fusion_ = std::make_unique<fusion::Fusion>(fusion::fusionParamsFromConfig(cfg_));
 	nav_ = std::make_unique<nav::TargetTable>();
@@ -160,45 +176,25 @@ Pipeline::Pipeline(const Config &cfg, std::unique_ptr<FrameRenderer> renderer)
 		cameraModelFromConfig(cfg_), overlaySettingsFromConfig(cfg_),
 		[r](const std::string &s, float px, bool bold) { return r ? r->measure(s, px, bold) : overlay::Vec2{}; });
 
-	for (size_t i = 0; i < cfg_.sensors.serial.size(); i++) {
-		const SerialPortConfig &p = cfg_.sensors.serial[i];
-		ingest::NmeaSamplerConfig nc;
-		nc.source = (uint16_t)i;
-		nc.baud_bd = p.baud_bd;
-		nc.latency_ns = (uint64_t)p.latency_ms * 1000000ULL;
-		nc.max_sentence_length = std::max(p.max_sentence_length, 164);
-		nc.require_checksum = p.require_checksum;
-		serial_.emplace_back(nc);
-	}
-	for (size_t i = 0; i < cfg_.sensors.udp.size(); i++) {
-		ingest::NmeaSamplerConfig nc;
-		nc.source = (uint16_t)(cfg_.sensors.serial.size() + i);
-		nc.latency_ns = (uint64_t)cfg_.sensors.udp[i].latency_ms * 1000000ULL;
-		udp_.emplace_back(nc);
-	}
-	sink_.gnss = [this](const bb_gnss_fix &f) {
+	input_sinks_.nmea.gnss = [this](const bb_gnss_fix &f) {
 		st_.gnss_fixes++;
 		last_fix_ = f;
 		have_fix_ = true;
 		fusion_->addGnss(f);
 	};
-	sink_.heading = [this](const bb_heading &h) {
+	input_sinks_.nmea.heading = [this](const bb_heading &h) {
 		st_.headings++;
 		fusion_->addHeading(h);
 	};
-	sink_.ais = [this](const bb_ais_report &a) {
+	input_sinks_.nmea.ais = [this](const bb_ais_report &a) {
 		st_.ais_reports++;
 		nav_->addAis(a);
 	};
-	if (cfg_.sensors.imu.enabled) {
-		const bb_imu_chip *chip = bb_imu_chip_find(enumName(cfg_.sensors.imu.chip));
-		bb_imu_config ic{};
-		ic.odr_hz = cfg_.sensors.imu.odr_hz;
-		ic.accel_range_g = cfg_.sensors.imu.accel_range_g;
-		ic.gyro_range_dps = cfg_.sensors.imu.gyro_range_dps;
-		have_imu_ = chip && bb_imu_timestamper_init(&imu_ts_, chip, &ic, 0, 0) == 0;
-		imu_buf_.resize(BB_IMU_MAX_BURST_SAMPLES);
-	}
+	input_sinks_.imu = [this](const bb_imu_sample *s, int n) {
+		for (int i = 0; i < n; i++)
+			fusion_->addImu(s[i]);
+		st_.imu_samples += (uint64_t)n;
+	};
 	decoder_ = new capture::FrameDecoder();
 }
 
@@ -207,33 +203,42 @@ Pipeline::~Pipeline()
 	delete static_cast<capture::FrameDecoder *>(decoder_);
 }
 
-void Pipeline::serialBytes(size_t port, const uint8_t *data, size_t len, uint64_t t_rx_ns)
+int Pipeline::input(const ingest::RawInput &in)
 {
-	if (port < serial_.size())
-		serial_[port].feed(data, len, t_rx_ns, sink_);
-	fusion_->advanceTo(t_rx_ns);
+	switch (in.kind) {
+	case ingest::InputKind::kSerial:
+	case ingest::InputKind::kUdp:
+		inputs_.feed(in, input_sinks_);
+		// What arrived may complete a delayed measurement's wait.
+		fusion_->advanceTo(in.t_ns);
+		return 0;
+	case ingest::InputKind::kImu:
+		inputs_.feed(in, input_sinks_);
+		return 0;
+	case ingest::InputKind::kTick:
+		fusion_->advanceTo(in.t_ns);
+		return 0;
+	case ingest::InputKind::kBlankFrame:
+		// The frame clock of a box without a camera is also its tick.
+		fusion_->advanceTo(in.t_ns);
+		return blankFrame(in.t_ns);
+	case ingest::InputKind::kFrame: {
+		capture::Frame f{};
+		if (capture::frameFromMessage(in.data, in.len, &f) < 0) {
+			st_.frames_in++;
+			st_.frames_undecodable++;
+			return 0;
+		}
+		f.frame.hdr.t_rx_ns = in.t_publish_ns;
+		return frame(f);
+	}
+	}
+	return 0;
 }
 
-void Pipeline::udpDatagram(size_t port, const uint8_t *data, size_t len, uint64_t t_rx_ns)
+void Pipeline::flush()
 {
-	if (port < udp_.size())
-		udp_[port].feed(data, len, t_rx_ns, sink_);
-	fusion_->advanceTo(t_rx_ns);
-}
-
-void Pipeline::imuBurst(const uint8_t *data, size_t len, uint64_t t_read_ns)
-{
-	if (!have_imu_)
-		return;
-	const int n = bb_imu_timestamper_feed(&imu_ts_, data, len, t_read_ns, 0, imu_buf_.data(), imu_buf_.size());
-	for (int i = 0; i < n; i++)
-		fusion_->addImu(imu_buf_[i]);
-	st_.imu_samples += n > 0 ? (uint64_t)n : 0;
-}
-
-void Pipeline::tick(uint64_t t_ns)
-{
-	fusion_->advanceTo(t_ns);
+	inputs_.flush(input_sinks_);
 }
 
 void Pipeline::setPalette(int palette)
@@ -287,8 +292,8 @@ overlay::FrameInput Pipeline::frameInput(uint64_t t_ns)
 		overlay::OverlayTarget o;
 		o.id = t.kind == nav::TargetKind::kShip ? t.id : 0x40000000u | t.id;
 		o.is_ship = t.kind == nav::TargetKind::kShip;
-		o.sources = (t.sources & nav::kSourceCharted ? overlay::kFromChart : 0) |
-			    (t.sources & nav::kSourceAis && !t.ais_stale ? overlay::kFromAis : 0);
+		o.sources = (t.sources & nav::kSourceCharted ? unsigned(overlay::kFromChart) : 0u) |
+			    (t.sources & nav::kSourceAis && !t.ais_stale ? unsigned(overlay::kFromAis) : 0u);
 		o.role = roleOf(t);
 		o.name = t.name;
 		o.type = typeOf(t);
@@ -323,6 +328,8 @@ int Pipeline::renderAndEmit(const uint8_t *rgb, int w, int h, uint64_t t_ns)
 		st_.pose_age_n++;
 		st_.extrapolated_ms_max = std::max(st_.extrapolated_ms_max, p.extrapolated_ns * 1e-6);
 	}
+	if (pose_log_)
+		logPose(*pose_log_, t_ns, p);
 	if (last_overlay_.faded)
 		st_.frames_faded++;
 	if (!last_overlay_.banner.empty())
@@ -344,13 +351,23 @@ int Pipeline::renderAndEmit(const uint8_t *rgb, int w, int h, uint64_t t_ns)
 int Pipeline::frame(const capture::Frame &f)
 {
 	st_.frames_in++;
+	const CameraInstallation &k = cfg_.installation.camera;
+	if (!renderer_) {
+		// Nothing to draw on (replay --report, a box without a display):
+		// the overlay is composed from the header's size, the pixels stay
+		// undecoded.
+		if ((int)f.frame.width != k.image_size_px[0] || (int)f.frame.height != k.image_size_px[1]) {
+			st_.frames_undecodable++;
+			return 0;
+		}
+		return renderAndEmit(nullptr, k.image_size_px[0], k.image_size_px[1], f.frame.hdr.t_meas_ns);
+	}
 	auto *dec = static_cast<capture::FrameDecoder *>(decoder_);
 	capture::RgbImage img;
 	if (dec->toRgb(f, &img) < 0) {
 		st_.frames_undecodable++;
 		return 0; // counted; the next frame will do
 	}
-	const CameraInstallation &k = cfg_.installation.camera;
 	if ((int)img.width_px != k.image_size_px[0] || (int)img.height_px != k.image_size_px[1]) {
 		// The calibration is for another size: drawing would misregister.
 		st_.frames_undecodable++;
@@ -359,10 +376,11 @@ int Pipeline::frame(const capture::Frame &f)
 	return renderAndEmit(img.rgb.data(), (int)img.width_px, (int)img.height_px, f.frame.hdr.t_meas_ns);
 }
 
-int Pipeline::blankFrame(uint64_t t_ns, int width_px, int height_px)
+int Pipeline::blankFrame(uint64_t t_ns)
 {
 	st_.frames_in++;
-	return renderAndEmit(nullptr, width_px, height_px, t_ns);
+	const CameraInstallation &k = cfg_.installation.camera;
+	return renderAndEmit(nullptr, k.image_size_px[0], k.image_size_px[1], t_ns);
 }
 
 std::string Pipeline::statusLine() const

@@ -34,9 +34,10 @@ endif()
 set(demo ${BB_REC_DIR}/demo-file-sources.mcap)
 bb_add_golden(info_demo ARGS "info|{INPUT}" INPUT ${demo})
 bb_add_golden(replay_demo ARGS "replay|{INPUT}" INPUT ${demo})
-# A power cut: the same recording cut in the middle of its data section.
-bb_add_golden(info_demo_cut ARGS "info|{INPUT}" INPUT ${demo} TRUNCATE 9000)
-bb_add_golden(replay_demo_cut ARGS "replay|{INPUT}" INPUT ${demo} TRUNCATE 9000)
+# A power cut: the same recording cut in the middle of its data section;
+# read up to the cut, the loss said, exit 1 (a damaged file).
+bb_add_golden(info_demo_cut ARGS "info|{INPUT}" INPUT ${demo} TRUNCATE 9000 EXPECT_RC 1)
+bb_add_golden(replay_demo_cut ARGS "replay|{INPUT}" INPUT ${demo} TRUNCATE 9000 EXPECT_RC 1)
 # Not a recording at all: a clear error and exit 2.
 bb_add_golden(replay_not_mcap ARGS "replay|{INPUT}"
   INPUT ${PROJECT_SOURCE_DIR}/tests/data/nmea-gpsd/COPYING EXPECT_RC 2
@@ -83,3 +84,23 @@ add_test(NAME run_records
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_records.sh "${BB_EMULATOR_STR} $<TARGET_FILE:bridgebox>"
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/run_records)
 set_tests_properties(run_records PROPERTIES LABELS "replay" TIMEOUT 120 PASS_REGULAR_EXPRESSION "^ok")
+# Damaged recordings (docs/RECORDING.md, "Damage"): cuts at 20 points, flipped
+# bytes, corrupt chunk lengths with and without the summary, a corrupt
+# footer, and the file a kill -9 of `run` leaves, through info, replay and
+# replay --report: what is readable is read, the loss is said, exit 1.
+add_test(NAME replay_damaged_recordings
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/damage_check.py "${BB_EMULATOR_STR} $<TARGET_FILE:bridgebox>"
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/damage)
+set_tests_properties(replay_damaged_recordings PROPERTIES LABELS "replay" TIMEOUT 900 PASS_REGULAR_EXPRESSION "^ok")
+# A replay is by construction what the box did: run's poses = replay's poses, bit for bit.
+add_test(NAME run_replay_identity
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_replay_identity.sh "${BB_EMULATOR_STR} $<TARGET_FILE:bridgebox>"
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/identity 0)
+set_tests_properties(run_replay_identity PROPERTIES LABELS "replay" TIMEOUT 120 PASS_REGULAR_EXPRESSION "^ok")
+add_test(NAME run_replay_out_identity
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_replay_identity.sh "$<TARGET_FILE:bridgebox>"
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/identity-out 1)
+set_tests_properties(run_replay_out_identity PROPERTIES LABELS "replay;gl" TIMEOUT 180 PASS_REGULAR_EXPRESSION "^ok")
+if(CMAKE_CROSSCOMPILING)
+  set_tests_properties(run_replay_out_identity PROPERTIES DISABLED TRUE)
+endif()

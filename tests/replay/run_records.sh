@@ -17,6 +17,7 @@ sensors:
       device: $src/tests/data/nmea-gpsd/skytraq-PX1172RH_DS.log
       baud: 38400
       role: mixed
+      max_sentence_length: 120
 outputs:
   recording:
     enabled: true

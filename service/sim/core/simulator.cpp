@@ -246,7 +246,8 @@ private:
 			Line l;
 			l.line = std::make_unique<UartLine>(baud);
 			l.channel = (uint16_t)writer_.addChannel(rec::serialTopic(name), rec::kSerialEncoding, 0,
-								 {{"device", "/dev/bb-" + name},
+								 {{"input", name},
+								  {"device", "/dev/bb-" + name},
 								  {"baud_bd", std::to_string(baud)},
 								  {"data_bits", "8"}, {"parity", "none"}, {"stop_bits", "1"},
 								  {"role", role}, {"simulated", "true"}});
@@ -269,7 +270,8 @@ private:
 		if (s_.imu.enabled) {
 			imu_ = std::make_unique<ImuSim>(s_.imu, s_.seed);
 			imu_ch_ = (uint16_t)writer_.addChannel(rec::imuTopic("imu0"), rec::kImuFifoEncoding, 0,
-							      {{"chip", "icm42688p"},
+							      {{"input", "imu"},
+							       {"chip", "icm42688p"},
 							       {"odr_hz", std::to_string(s_.imu.odr_hz)},
 							       {"accel_range_g", std::to_string(s_.imu.accel_range_g)},
 							       {"gyro_range_dps", std::to_string(s_.imu.gyro_range_dps)},
@@ -290,7 +292,8 @@ private:
 			Cam cam;
 			cam.spec = c;
 			cam.frames = (uint16_t)writer_.addChannel(rec::cameraTopic(c.name), rec::kFrameEncoding, 0,
-								   {{"width", std::to_string(c.image_size_px[0])},
+								   {{"input", c.name},
+								    {"width", std::to_string(c.image_size_px[0])},
 								    {"height", std::to_string(c.image_size_px[1])},
 								    {"fps_hz", std::to_string(c.fps_hz)},
 								    {"format", "MJPG"}, {"simulated", "true"}});
@@ -598,7 +601,7 @@ private:
 		return monoTime(s_.imu.fifo_read_interval_ms / 1000.0 * (double)k + late_s);
 	}
 
-	Rng fifo_rng_{s_.seed, 0x4649464f /* "FIFO" */};
+	Rng fifo_rng_{(uint64_t)s_.seed, 0x4649464f /* "FIFO" */};
 	uint16_t imu_ch_ = 0, truth_ship_ = 0, truth_gnss_ = 0, truth_heading_ = 0;
 	std::vector<Cam> cams_;
 	JpegEncoder jpeg_;

@@ -75,9 +75,11 @@ Read readBack(const std::string &path)
 	return r;
 }
 
-// A recorder running in a thread until finish().
+// A recorder running in a thread until finish(). Tests wait for what it
+// has done (RecordProgress), never for a fixed time.
 struct RecorderRun {
 	bb::app::RecordOptions opts;
+	bb::app::RecordProgress progress;
 	std::atomic<bool> stop{false};
 	bb::app::RecordResult result;
 	std::ostringstream log;
@@ -88,7 +90,23 @@ struct RecorderRun {
 	{
 		opts.out_path = out;
 		opts.reopen_interval_ns = 50 * BB_NS_PER_MS;
+		opts.progress = &progress;
 		thread = std::thread([this, cfg] { rc = bb::app::runRecorder(cfg, opts, &stop, &result, log); });
+	}
+	// Wait (up to 10 s, a loaded CI machine) until done() holds, then one
+	// more full pass so whatever the pass saw is also written.
+	template <class F> bool waitUntil(F done)
+	{
+		const uint64_t deadline = bb_time_monotonic_ns() + 10 * BB_NS_PER_S;
+		while (!done()) {
+			if (bb_time_monotonic_ns() > deadline)
+				return false;
+			usleep(1000);
+		}
+		const uint64_t pass = progress.passes.load();
+		while (progress.passes.load() < pass + 2)
+			usleep(1000);
+		return true;
 	}
 	void finish()
 	{
@@ -120,7 +138,8 @@ TEST(Recorder, RecordsAPtyAndReopensItWhenItComesBack)
 	Pty first;
 	ASSERT_EQ(symlink(first.name, link.c_str()), 0);
 	RecorderRun run(configWithPort(link, 4800), out);
-	usleep(200000); // let it open the port (tcflush drops what came before)
+	// (tcflush at open drops what came before: wait for the open)
+	ASSERT_TRUE(run.waitUntil([&] { return run.progress.ports_open == 1; }));
 
 	// WHEN sentences arrive, the device vanishes, comes back and sends more
 	std::string sent;
@@ -129,19 +148,19 @@ TEST(Recorder, RecordsAPtyAndReopensItWhenItComesBack)
 		writePaced(first.master, s);
 		sent += s;
 	}
-	usleep(200000);
+	ASSERT_TRUE(run.waitUntil([&] { return run.progress.serial_bytes == sent.size(); }));
 	first.close();
-	usleep(200000);
+	ASSERT_TRUE(run.waitUntil([&] { return run.progress.ports_open == 0; }));
 	Pty second;
 	unlink(link.c_str());
 	ASSERT_EQ(symlink(second.name, link.c_str()), 0);
-	usleep(300000);
+	ASSERT_TRUE(run.waitUntil([&] { return run.progress.ports_open == 1; }));
 	for (int i = 0; i < 5; i++) {
 		const std::string s = "$GPHDT,13" + std::to_string(i) + ".0,T*00\r\n";
 		writePaced(second.master, s);
 		sent += s;
 	}
-	usleep(200000);
+	ASSERT_TRUE(run.waitUntil([&] { return run.progress.serial_bytes == sent.size(); }));
 	run.finish();
 	second.close();
 
@@ -167,12 +186,12 @@ TEST(Recorder, WaitsForADeviceMissingAtStart)
 	const std::string link = tmpPath("late"), out = tmpPath("late.mcap");
 	unlink(link.c_str());
 	RecorderRun run(configWithPort(link, 4800), out);
-	usleep(200000);
+	ASSERT_TRUE(run.waitUntil([&] { return run.progress.open_failures >= 2; }));
 	Pty p;
 	ASSERT_EQ(symlink(p.name, link.c_str()), 0);
-	usleep(300000);
+	ASSERT_TRUE(run.waitUntil([&] { return run.progress.ports_open == 1; }));
 	writePaced(p.master, "$GPHDT,1.0,T*00\r\n");
-	usleep(200000);
+	ASSERT_TRUE(run.waitUntil([&] { return run.progress.serial_bytes == 17; }));
 	run.finish();
 	p.close();
 	ASSERT_EQ(run.rc, 0) << run.log.str();
@@ -227,7 +246,7 @@ TEST(Recorder, RecordsUdpDatagrams)
 	cfg.sensors.udp.push_back(u);
 	const std::string out = tmpPath("udp.mcap");
 	RecorderRun run(cfg, out);
-	usleep(200000);
+	ASSERT_TRUE(run.waitUntil([&] { return run.progress.passes >= 1; })); // bound before the loop
 	// WHEN two datagrams arrive
 	const int fd = socket(AF_INET, SOCK_DGRAM, 0);
 	sockaddr_in a{};
@@ -238,7 +257,7 @@ TEST(Recorder, RecordsUdpDatagrams)
 	sendto(fd, d1.data(), d1.size(), 0, (sockaddr *)&a, sizeof a);
 	sendto(fd, d2.data(), d2.size(), 0, (sockaddr *)&a, sizeof a);
 	close(fd);
-	usleep(300000);
+	ASSERT_TRUE(run.waitUntil([&] { return run.progress.messages == 2; }));
 	run.finish();
 	// THEN both are recorded, one message each, unchanged
 	ASSERT_EQ(run.rc, 0) << run.log.str();

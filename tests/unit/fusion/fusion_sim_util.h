@@ -3,8 +3,8 @@
 // against the truth out (the same path as `bridgebox replay --report`).
 #pragma once
 
-#include "fusion_replay.h"
-#include "recording_scan.h"
+#include <bb/eval/fusion_eval.h>
+#include <bb/log/mcap_reader.h>
 
 #include <bb/sim/scenario.h>
 #include <bb/sim/simulator.h>
@@ -64,7 +64,7 @@ inline std::string voyageYaml(const VoyageSpec &v)
 }
 
 // seed >= 0 replaces the scenario's seed (another noise realisation).
-inline app::FusionReplayResult runVoyageYaml(const std::string &yaml, const std::string &name, int seed = -1)
+inline eval::FusionReplayResult runVoyageYaml(const std::string &yaml, const std::string &name, int seed = -1)
 {
 	sim::Scenario s;
 	std::vector<ConfigError> errors;
@@ -82,32 +82,29 @@ inline app::FusionReplayResult runVoyageYaml(const std::string &yaml, const std:
 	std::ostringstream log;
 	EXPECT_EQ(sim::runSimulation(s, o, &st, log), 0) << log.str();
 	mcap::Reader reader;
-	app::FusionReplayResult r;
-	if (app::openRecording(reader, out, "test") < 0) {
+	eval::FusionReplayResult r;
+	if (reader.open(out) < 0) {
 		ADD_FAILURE() << "cannot open " << out;
 		return r;
 	}
-	app::FusionReplay fr;
+	// The box's own path: the recording through the Pipeline.
 	std::string why;
-	EXPECT_TRUE(fr.init(reader, &why)) << why;
-	app::RecordingScan scan;
-	EXPECT_EQ(app::scanRecording(reader, &scan, [&](const mcap::Message &m) { fr.onMessage(m); }), 0);
-	r = fr.finish();
+	EXPECT_EQ(eval::evaluateRecording(reader, &r, &why), 0) << why;
 	unlink(out.c_str());
 	return r;
 }
 
-inline app::FusionReplayResult runVoyage(const VoyageSpec &v, const std::string &name)
+inline eval::FusionReplayResult runVoyage(const VoyageSpec &v, const std::string &name)
 {
 	return runVoyageYaml(voyageYaml(v), name);
 }
 
 // Values of f over the samples with from_s <= t < to_s (finite ones).
-inline std::vector<double> values(const app::FusionReplayResult &r, double from_s, double to_s,
-				  const std::function<double(const app::FusionErrorSample &)> &f)
+inline std::vector<double> values(const eval::FusionReplayResult &r, double from_s, double to_s,
+				  const std::function<double(const eval::FusionErrorSample &)> &f)
 {
 	std::vector<double> v;
-	for (const app::FusionErrorSample &x : r.series)
+	for (const eval::FusionErrorSample &x : r.series)
 		if (x.t_s >= from_s && x.t_s < to_s && std::isfinite(f(x)))
 			v.push_back(f(x));
 	return v;
@@ -115,14 +112,14 @@ inline std::vector<double> values(const app::FusionReplayResult &r, double from_
 
 inline double rms(const std::vector<double> &v)
 {
-	return app::errorStats(v).rms;
+	return eval::errorStats(v).rms;
 }
 
 inline double maxAbs(const std::vector<double> &v)
 {
-	return app::errorStats(v).max;
+	return eval::errorStats(v).max;
 }
 
-inline double horiz(const app::FusionErrorSample &x) { return std::hypot(x.err_n_m, x.err_e_m); }
+inline double horiz(const eval::FusionErrorSample &x) { return std::hypot(x.err_n_m, x.err_e_m); }
 
 } // namespace bb::test

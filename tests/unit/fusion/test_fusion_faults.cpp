@@ -15,18 +15,18 @@ using namespace bb::test;
 
 namespace {
 
-bool anyReason(const app::FusionReplayResult &r, double from_s, double to_s, uint32_t reason)
+bool anyReason(const eval::FusionReplayResult &r, double from_s, double to_s, uint32_t reason)
 {
-	for (const app::FusionErrorSample &x : r.series)
+	for (const eval::FusionErrorSample &x : r.series)
 		if (x.t_s >= from_s && x.t_s < to_s && (x.reasons & reason))
 			return true;
 	return false;
 }
 
-const app::FusionErrorSample &at(const app::FusionReplayResult &r, double t_s)
+const eval::FusionErrorSample &at(const eval::FusionReplayResult &r, double t_s)
 {
 	auto it = std::lower_bound(r.series.begin(), r.series.end(), t_s,
-				   [](const app::FusionErrorSample &x, double t) { return x.t_s < t; });
+				   [](const eval::FusionErrorSample &x, double t) { return x.t_s < t; });
 	return it == r.series.end() ? r.series.back() : *it;
 }
 
@@ -37,9 +37,9 @@ TEST(FusionFaults, GnssOutage60s)
 	VoyageSpec v;
 	v.duration_s = 240;
 	v.gnss_extra = "  outages: [{start_s: 100, duration_s: 60}]\n";
-	const app::FusionReplayResult r = runVoyage(v, "outage");
+	const eval::FusionReplayResult r = runVoyage(v, "outage");
 	// Coasting on the IMU: the error stays inside the (growing) 3 sigma.
-	const app::FusionErrorSample &end = at(r, 159.5), &before = at(r, 99);
+	const eval::FusionErrorSample &end = at(r, 159.5), &before = at(r, 99);
 	std::printf("outage: horizontal error %.2f m, sigma %.2f/%.2f m after 60 s (before: %.2f m)\n", horiz(end),
 		    end.sig_n_m, end.sig_e_m, before.sig_n_m);
 	EXPECT_GT(end.sig_n_m, 1.5 * before.sig_n_m);
@@ -58,7 +58,7 @@ TEST(FusionFaults, GnssJump100m5sIsRejected)
 	VoyageSpec v;
 	v.duration_s = 200;
 	v.gnss_extra = "  jumps: [{start_s: 120, duration_s: 5, east_m: 100, north_m: 0}]\n";
-	const app::FusionReplayResult r = runVoyage(v, "jump");
+	const eval::FusionReplayResult r = runVoyage(v, "jump");
 	std::printf("jump: %llu fixes rejected, max horizontal error %.2f m during the jump\n",
 		    (unsigned long long)r.status.gnss.rejected,
 		    maxAbs(values(r, 119, 130, horiz)));
@@ -78,7 +78,7 @@ TEST(FusionFaults, FrozenHeadingSensorIsDetected)
 		  "    - {east_m: 400, north_m: 592.3, speed_kn: 12}\n"
 		  "    - {east_m: 1400, north_m: 1592.3, speed_kn: 12}\n";
 	v.heading_extra = "  freezes: [{start_s: 100, duration_s: 20}]\n";
-	const app::FusionReplayResult r = runVoyage(v, "freeze");
+	const eval::FusionReplayResult r = runVoyage(v, "freeze");
 	std::printf("freeze: %llu headings rejected as frozen; max heading error %.3f deg in the freeze\n",
 		    (unsigned long long)r.status.heading.frozen,
 		    maxAbs(values(r, 100, 125, [](auto &x) { return x.err_heading_deg; })));
@@ -92,13 +92,13 @@ TEST(FusionFaults, ImuGap1s)
 	VoyageSpec v;
 	v.duration_s = 200;
 	v.imu_extra = "  gaps: [{start_s: 120, duration_s: 1}]\n";
-	const app::FusionReplayResult r = runVoyage(v, "imugap");
+	const eval::FusionReplayResult r = runVoyage(v, "imugap");
 	EXPECT_GE(r.status.imu_gaps, 1u);
 	EXPECT_TRUE(anyReason(r, 120, 123, fusion::kReasonImuGap));
 	// Half a second into the gap the IMU counts as lost: roll and pitch
 	// are then unknown, and the output says so with its sigma.
 	EXPECT_TRUE(anyReason(r, 120.5, 121, fusion::kReasonNoImu));
-	for (const app::FusionErrorSample &x : r.series) {
+	for (const eval::FusionErrorSample &x : r.series) {
 		if (x.t_s < 119 || x.t_s > 123)
 			continue;
 		EXPECT_LT(std::fabs(x.err_roll_deg), 3 * x.sig_roll_deg) << x.t_s;
@@ -115,7 +115,7 @@ TEST(FusionFaults, HeadingAt1Hz)
 {
 	VoyageSpec v;
 	v.heading_rate_hz = 1;
-	const app::FusionReplayResult r = runVoyage(v, "hdg1hz");
+	const eval::FusionReplayResult r = runVoyage(v, "hdg1hz");
 	const double h = rms(values(r, 60, 1e9, [](auto &x) { return x.err_heading_deg; }));
 	std::printf("heading at 1 Hz: %.3f deg RMS\n", h);
 	EXPECT_LT(h, 0.3);
@@ -127,7 +127,7 @@ TEST(FusionFaults, NoImu)
 	VoyageSpec v;
 	v.duration_s = 120;
 	v.imu_enabled = false;
-	const app::FusionReplayResult r = runVoyage(v, "noimu");
+	const eval::FusionReplayResult r = runVoyage(v, "noimu");
 	ASSERT_GT(r.series.size(), 1000u);
 	EXPECT_EQ(r.status.mode, fusion::FusionMode::kDegraded);
 	EXPECT_TRUE(r.status.reasons & fusion::kReasonNoImu);

@@ -44,8 +44,8 @@ TEST(FusionConsistency, Nees20Seeds)
 		VoyageSpec v;
 		v.seed = 100 + k;
 		v.duration_s = kDuration;
-		const app::FusionReplayResult r = runVoyage(v, "nees" + std::to_string(k));
-		for (const app::FusionErrorSample &x : r.series) {
+		const eval::FusionReplayResult r = runVoyage(v, "nees" + std::to_string(k));
+		for (const eval::FusionErrorSample &x : r.series) {
 			if (x.t_s < kSettle || !std::isfinite(x.nees_att) || !std::isfinite(x.nees_pos))
 				continue;
 			const long tick = std::lround(x.t_s * 10);

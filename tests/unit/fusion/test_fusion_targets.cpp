@@ -33,7 +33,7 @@ Rms meanOverSeeds(const char *file, const char *what, int first_seed)
 	const std::string yaml = readText(std::string(BB_SOURCE_DIR) + "/config/scenarios/" + file);
 	Rms m;
 	for (int k = 0; k < kSeeds; k++) {
-		const app::FusionReplayResult r = runVoyageYaml(yaml, what, first_seed + k);
+		const eval::FusionReplayResult r = runVoyageYaml(yaml, what, first_seed + k);
 		Rms x;
 		x.roll = rms(values(r, kSettle, 1e9, [](auto &v) { return v.err_roll_deg; }));
 		x.pitch = rms(values(r, kSettle, 1e9, [](auto &v) { return v.err_pitch_deg; }));
@@ -42,7 +42,7 @@ Rms meanOverSeeds(const char *file, const char *what, int first_seed)
 		x.px2km = rms(values(r, kSettle, 1e9, [](auto &v) { return v.pix_2km; }));
 		x.px2km_max = maxAbs(values(r, kSettle, 1e9, [](auto &v) { return v.pix_2km; }));
 		std::vector<double> px;
-		for (const app::RegistrationSample &g : r.registration)
+		for (const eval::RegistrationSample &g : r.registration)
 			if (g.t_s >= kSettle)
 				px.push_back(g.err_px);
 		x.buoys = rms(px);

@@ -9,7 +9,9 @@
 #include <bb/config/config.h>
 #include <bb/log/channels.h>
 #include <bb/log/mcap_reader.h>
+#include <bb/ingest/recording_router.h>
 #include <bb/pipeline/pipeline.h>
+#include <bb/pipeline/replay.h>
 #include <bb/sim/scenario.h>
 #include <bb/sim/simulator.h>
 #include <bb/sim/truth.h>
@@ -82,40 +84,42 @@ std::string simulateSampleVoyage(const char *name, double duration_s, const std:
 	return out;
 }
 
-// A recording's config and its channels as the pipeline's inputs.
-struct Feed {
+// A simulated recording through the production path (the recorded
+// config, the one RecordingRouter, Pipeline::input); the simulator wrote
+// no pictures, so at each of the camera's truth records the test draws a
+// blank frame at that time, as a box without a camera does on its clock.
+struct Voyage {
 	Config cfg;
-	std::map<uint16_t, size_t> serial;
-	uint16_t imu = 0, truth_cam = 0;
 
 	bool open(mcap::Reader &reader)
 	{
-		std::vector<ConfigError> errors;
-		for (const auto &[name, kv] : reader.metadata())
-			if (name == rec::kConfigMetadata && loadConfigString(kv.at("yaml"), "rec", cfg, errors) < 0)
-				return false;
-		for (const auto &[id, ch] : reader.channels()) {
-			const std::string name = ch.topic.substr(ch.topic.rfind('/') + 1);
-			for (size_t i = 0; i < cfg.sensors.serial.size(); i++)
-				if (ch.message_encoding == rec::kSerialEncoding && cfg.sensors.serial[i].name == name)
-					serial[id] = i;
-			if (ch.message_encoding == rec::kImuFifoEncoding)
-				imu = id;
-			if (ch.topic.rfind("/truth/camera/", 0) == 0)
-				truth_cam = id;
-		}
+		std::string why;
+		EXPECT_EQ(ingest::recordedConfig(reader.metadata(), &cfg, &why), 0) << why;
 		return true;
 	}
-	// Sensor messages to the pipeline; false for the others.
-	bool sensor(pipeline::Pipeline &p, const mcap::Message &m)
+	// each(t_ns) after every blank frame drawn.
+	int run(mcap::Reader &reader, pipeline::Pipeline &p, const std::function<void(uint64_t)> &each)
 	{
-		if (serial.count(m.channel_id))
-			p.serialBytes(serial[m.channel_id], m.data.data(), m.data.size(), m.log_time_ns);
-		else if (imu && m.channel_id == imu)
-			p.imuBurst(m.data.data(), m.data.size(), m.log_time_ns);
-		else
-			return false;
-		return true;
+		ingest::RecordingRouter router(cfg);
+		pipeline::ReplayHooks hooks;
+		hooks.after = [&](const mcap::Message &m, const ingest::RawInput *in) {
+			if (in)
+				return;
+			const auto ch = reader.channels().find(m.channel_id);
+			if (ch == reader.channels().end() || ch->second.topic.rfind("/truth/camera/", 0) != 0)
+				return;
+			sim::TruthCamera c{};
+			if (!sim::unpackTruth(m.data.data(), m.data.size(), 0, &c))
+				return;
+			ingest::RawInput blank;
+			blank.kind = ingest::InputKind::kBlankFrame;
+			blank.t_ns = c.t_mono_ns;
+			EXPECT_EQ(p.input(blank), 0);
+			each(c.t_mono_ns);
+		};
+		const int ret = pipeline::replayRecording(reader, p, router, hooks);
+		p.flush();
+		return ret;
 	}
 };
 
@@ -129,29 +133,18 @@ TEST(Pipeline, SimulatedVoyageThroughTheWholePath)
 	const std::string out = simulateSampleVoyage("voyage", 40, {});
 	mcap::Reader reader;
 	ASSERT_EQ(reader.open(out), 0);
-	Feed feed;
-	ASSERT_TRUE(feed.open(reader));
-	const Config &cfg = feed.cfg;
+	Voyage voyage;
+	ASSERT_TRUE(voyage.open(reader));
+	const Config &cfg = voyage.cfg;
 	auto stub = std::make_unique<StubRenderer>();
 	StubRenderer *r = stub.get();
 	pipeline::Pipeline p(cfg, std::move(stub));
-	const int w = cfg.installation.camera.image_size_px[0], h = cfg.installation.camera.image_size_px[1];
 	int frames = 0, frames_with_targets = 0;
-	mcap::Message m;
-	while (reader.next(&m) > 0) {
-		if (feed.sensor(p, m))
-			continue;
-		if (m.channel_id == feed.truth_cam) {
-			sim::TruthCamera c;
-			ASSERT_TRUE(sim::unpackTruth(m.data.data(), m.data.size(), 0, &c));
-			ASSERT_EQ(p.blankFrame(c.t_mono_ns, w, h), 0);
-			frames++;
-			if (p.lastOverlay().targets_drawn > 0)
-				frames_with_targets++;
-		} else {
-			p.tick(m.log_time_ns);
-		}
-	}
+	EXPECT_EQ(voyage.run(reader, p, [&](uint64_t) {
+		frames++;
+		if (p.lastOverlay().targets_drawn > 0)
+			frames_with_targets++;
+	}), 0);
 	unlink(out.c_str());
 	const pipeline::PipelineStats &ps = p.stats();
 	std::printf("%d frames, %d with targets; %llu IMU, %llu fixes, %llu headings, %llu AIS; %s\n", frames,
@@ -208,30 +201,14 @@ std::vector<FrameOut> headingOutageVoyage(bool imu)
 	});
 	mcap::Reader reader;
 	EXPECT_EQ(reader.open(out), 0);
-	Feed feed;
-	EXPECT_TRUE(feed.open(reader));
-	const Config &cfg = feed.cfg;
-	pipeline::Pipeline p(cfg, std::make_unique<StubRenderer>());
+	Voyage voyage;
+	EXPECT_TRUE(voyage.open(reader));
+	pipeline::Pipeline p(voyage.cfg, std::make_unique<StubRenderer>());
 	std::vector<FrameOut> frames;
-	uint64_t t0 = 0;
-	mcap::Message m;
-	while (reader.next(&m) > 0) {
-		if (!t0)
-			t0 = m.log_time_ns;
-		if (feed.sensor(p, m))
-			continue;
-		if (m.channel_id == feed.truth_cam) {
-			sim::TruthCamera c{};
-			if (!sim::unpackTruth(m.data.data(), m.data.size(), 0, &c))
-				continue;
-			p.tick(c.t_mono_ns);
-			p.blankFrame(c.t_mono_ns, cfg.installation.camera.image_size_px[0], cfg.installation.camera.image_size_px[1]);
-			const auto &ov = p.lastOverlay();
-			frames.push_back({(double)(c.t_mono_ns - 1000000000000ULL) * 1e-9, ov.banner, ov.faded, ov.world_symbols});
-		} else {
-			p.tick(m.log_time_ns);
-		}
-	}
+	EXPECT_EQ(voyage.run(reader, p, [&](uint64_t t_ns) {
+		const auto &ov = p.lastOverlay();
+		frames.push_back({(double)(t_ns - 1000000000000ULL) * 1e-9, ov.banner, ov.faded, ov.world_symbols});
+	}), 0);
 	unlink(out.c_str());
 	return frames;
 }

@@ -15,14 +15,15 @@
 #include <bb/capture/frame_source.h>
 #include <bb/config/config_types.h>
 #include <bb/fusion/fusion.h>
-#include <bb/imu_timestamper.h>
-#include <bb/ingest/nmea_sampler.h>
+#include <bb/ingest/input_layer.h>
+#include <bb/ingest/raw_input.h>
 #include <bb/overlay/composer.h>
 
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -71,23 +72,29 @@ public:
 
 	void addSink(PictureSink *sink) { sinks_.push_back(sink); }
 
-	// Raw inputs. port: index of the port in cfg.sensors.serial (serial) or
-	// cfg.sensors.udp (udp).
-	void serialBytes(size_t port, const uint8_t *data, size_t len, uint64_t t_rx_ns);
-	void udpDatagram(size_t port, const uint8_t *data, size_t len, uint64_t t_rx_ns);
-	void imuBurst(const uint8_t *data, size_t len, uint64_t t_read_ns);
-	// Time passes without an input (live: a tick; replay: any message).
-	void tick(uint64_t t_ns);
-	// A camera frame (any fourcc FrameDecoder handles): decode, pose at its
-	// time, compose, render, hand to the sinks. Returns 0 or -errno.
+	// The one entry of every raw input (ingest/raw_input.h): serial, UDP
+	// and IMU data through the input layer into the filter and the target
+	// table; a tick advances the filter's clock; a recorded frame message
+	// or a blank frame is drawn. Returns 0 or the -errno of a frame that
+	// could not be drawn (an undecodable frame is counted, not an error).
+	int input(const ingest::RawInput &in);
+	// End of input (a replay's end): the open GNSS epochs.
+	void flush();
+	// A live camera frame (any fourcc FrameDecoder handles): decode, pose
+	// at its time, compose, render, hand to the sinks. Returns 0 or -errno.
 	int frame(const capture::Frame &f);
-	// A frame without pixels (camera backend none): the overlay on a blank
-	// background at time t.
-	int blankFrame(uint64_t t_ns, int width_px, int height_px);
+	// A frame without pixels (no camera): the overlay on a blank
+	// background at time t, at the installation's image size.
+	int blankFrame(uint64_t t_ns);
+	// Every frame's pose, one line each (t, position, attitude, sigmas, all
+	// digits): the pose stream that `run` and a replay of its recording
+	// must agree on bit for bit. nullptr: off.
+	void setPoseLog(std::ostream *log) { pose_log_ = log; }
 
 	void setPalette(int palette);
 	const PipelineStats &stats() const { return st_; }
 	const fusion::Fusion &fusion() const { return *fusion_; }
+	const ingest::InputLayer &inputs() const { return inputs_; }
 	const overlay::Composer::Stats &lastOverlay() const { return last_overlay_; }
 	// A one-line status ("ALIGNED | 1234 frames, 0 dropped | ...").
 	std::string statusLine() const;
@@ -101,11 +108,9 @@ private:
 	std::unique_ptr<fusion::Fusion> fusion_;
 	std::unique_ptr<nav::TargetTable> nav_;
 	std::unique_ptr<overlay::Composer> composer_;
-	std::vector<ingest::NmeaSampler> serial_, udp_;
-	ingest::SampleSink sink_;
-	bool have_imu_ = false;
-	bb_imu_timestamper imu_ts_{};
-	std::vector<bb_imu_sample> imu_buf_;
+	ingest::InputLayer inputs_;
+	ingest::InputLayer::Sinks input_sinks_;
+	std::ostream *pose_log_ = nullptr;
 	std::vector<PictureSink *> sinks_;
 	PipelineStats st_;
 	overlay::Composer::Stats last_overlay_;

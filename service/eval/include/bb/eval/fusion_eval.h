@@ -1,28 +1,30 @@
 // SPDX-License-Identifier: MIT
-// Replay a recording through the real input code (NMEA framer and decoders,
-// GNSS epoch assembly, IMU FIFO conversion) into the fusion filter, and,
-// when the recording is simulated, measure the filter against the ground
-// truth: attitude and position errors with the filter's own sigmas, NEES,
-// and the registration error of the buoys in view (pixels at the camera's
-// resolution, perfect camera model: only the pose is wrong).
+// The fusion filter measured against the simulator's ground truth: while a
+// recording replays through the Pipeline (the box's own path), the truth
+// records are compared with the filter's pose at their time: attitude and
+// position errors with the filter's own sigmas, NEES, and the registration
+// error of the buoys in view (pixels at the camera's resolution, perfect
+// camera model: only the pose is wrong). `replay --report` and the fusion
+// tests use it; the box's binary does not need it.
 #pragma once
 
 #include <bb/config/config_types.h>
 #include <bb/core/geodesy.h>
 #include <bb/fusion/fusion.h>
-#include <bb/ingest/nmea_sampler.h>
-#include <bb/imu_timestamper.h>
-#include <bb/log/mcap_reader.h>
+#include <bb/log/mcap_format.h>
 
 #include <Eigen/Core>
 
 #include <map>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
-namespace bb::app {
+namespace bb::mcap {
+class Reader;
+}
+
+namespace bb::eval {
 
 // One evaluation of the filter output against the truth.
 struct FusionErrorSample {
@@ -54,30 +56,29 @@ struct FusionReplayResult {
 	std::string scenario;
 };
 
-class FusionReplay
+class TruthEvaluator
 {
 public:
-	// Set up from the recording's bb.config (and bb.sim.scenario) metadata.
-	// Returns false with *why when the recording has no configuration.
-	bool init(const mcap::Reader &reader, std::string *why);
-	void onMessage(const mcap::Message &m);
-	FusionReplayResult finish();
-
-	const fusion::Fusion &fusion() const { return *fusion_; }
+	// cfg: the recording's configuration (installation, camera); the
+	// scenario (bb.sim.scenario metadata) gives the world origin. Without
+	// a scenario there is nothing to compare with (hasTruth() false).
+	TruthEvaluator(const Config &cfg, const std::string &scenario_yaml);
+	// A message of the recording, with the filter as it stands when the
+	// message is read (file order = the order the box would have seen).
+	void onMessage(const mcap::Message &m, const mcap::Reader &reader, const fusion::Fusion &f);
+	bool hasTruth() const { return world_ && !truth_kind_.empty(); }
+	FusionReplayResult &result() { return r_; }
 
 private:
-	void onTruthShip(const uint8_t *data, size_t len);
-	void onTruthCamera(const uint8_t *data, size_t len);
+	int kindOf(const mcap::Message &m, const mcap::Reader &reader);
+	void onTruthShip(const uint8_t *data, size_t len, const fusion::Fusion &f);
+	void onTruthCamera(const uint8_t *data, size_t len, const fusion::Fusion &f);
 	void onTruthObjects(const uint8_t *data, size_t len);
 
 	Config cfg_;
-	std::unique_ptr<fusion::Fusion> fusion_;
 	std::unique_ptr<WorldFrame> world_;
-	ingest::SampleSink sink_;
-	std::map<uint16_t, ingest::NmeaSampler> nmea_;       // by channel id
-	std::map<uint16_t, bb_imu_timestamper> imu_;         // by channel id
-	std::map<uint16_t, int> truth_kind_;                 // by channel id
-	std::vector<bb_imu_sample> imu_buf_;
+	std::map<uint16_t, int> truth_kind_; // by channel id; 0: not truth
+	bool have_cam_channel_ = false, have_obj_channel_ = false;
 	FusionReplayResult r_;
 	uint64_t t0_truth_ns_ = 0;
 	uint64_t next_eval_ns_ = 0;
@@ -90,6 +91,11 @@ private:
 	fusion::PoseEstimate cam_est_;
 };
 
+// Replays a recording through the Pipeline (no renderer) and evaluates it:
+// what `replay --report` and the fusion tests run. Returns 0, or -errno
+// with *why (no usable configuration, a read error).
+int evaluateRecording(mcap::Reader &reader, FusionReplayResult *out, std::string *why);
+
 // Summary statistics of a series, for the report and the tests.
 struct ErrorStats {
 	double rms = 0, p95 = 0, max = 0;
@@ -97,4 +103,4 @@ struct ErrorStats {
 };
 ErrorStats errorStats(const std::vector<double> &v);
 
-} // namespace bb::app
+} // namespace bb::eval

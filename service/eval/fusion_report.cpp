@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "fusion_report.h"
+#include <bb/eval/fusion_report.h>
 
 #include <bb/fusion/fusion.h>
 
@@ -14,7 +14,7 @@
 #include <functional>
 #include <sys/stat.h>
 
-namespace bb::app {
+namespace bb::eval {
 
 namespace {
 
@@ -231,4 +231,4 @@ int writeFusionReport(const std::string &dir, const FusionReplayResult &r, doubl
 	return 0;
 }
 
-} // namespace bb::app
+} // namespace bb::eval

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
-#include "fusion_replay.h"
+#include <bb/eval/fusion_eval.h>
 
 #include <bb/config/config.h>
 #include <bb/core/frames.h>
 #include <bb/core/geodesy.h>
-#include <bb/fusion/fusion_params.h>
+#include <bb/ingest/recording_router.h>
+#include <bb/log/mcap_reader.h>
+#include <bb/pipeline/pipeline.h>
+#include <bb/pipeline/replay.h>
 #include <bb/log/channels.h>
 #include <bb/sim/scenario.h>
 #include <bb/sim/truth.h>
@@ -17,7 +20,7 @@
 #include <cstdlib>
 #include <cstring>
 
-namespace bb::app {
+namespace bb::eval {
 
 namespace {
 
@@ -75,121 +78,86 @@ ErrorStats errorStats(const std::vector<double> &v)
 	return s;
 }
 
-bool FusionReplay::init(const mcap::Reader &reader, std::string *why)
+TruthEvaluator::TruthEvaluator(const Config &cfg, const std::string &scenario_yaml) : cfg_(cfg)
 {
-	std::string yaml, scenario_yaml;
-	for (const auto &[name, kv] : reader.metadata()) {
-		if (name == rec::kConfigMetadata && kv.count("yaml"))
-			yaml = kv.at("yaml");
-		if (name == rec::kScenarioMetadata && kv.count("yaml"))
-			scenario_yaml = kv.at("yaml");
-	}
-	if (yaml.empty()) {
-		*why = "the recording has no bb.config metadata (which ports, lever arms, noise)";
-		return false;
-	}
-	std::vector<ConfigError> errors;
-	if (loadConfigString(yaml, "(recorded bb.config)", cfg_, errors) < 0) {
-		*why = "its bb.config does not load: " + (errors.empty() ? std::string("?") : errors[0].key_path + ": " + errors[0].reason);
-		return false;
-	}
-	fusion_ = std::make_unique<fusion::Fusion>(fusion::fusionParamsFromConfig(cfg_));
 	const auto &ci = cfg_.installation.camera;
 	K_ << ci.intrinsics_px[0], 0, ci.intrinsics_px[2], 0, ci.intrinsics_px[1], ci.intrinsics_px[3], 0, 0, 1;
 	r_.image_width_px = ci.image_size_px[0];
 	r_.image_height_px = ci.image_size_px[1];
-
 	if (!scenario_yaml.empty()) {
 		sim::Scenario sc;
+		std::vector<ConfigError> errors;
 		if (sim::loadScenarioString(scenario_yaml, "(recorded scenario)", sc, errors) == 0) {
 			world_ = std::make_unique<WorldFrame>(Geodetic{sc.origin[0], sc.origin[1], sc.origin[2]});
 			r_.scenario = sc.name;
 		}
 	}
-
-	for (const auto &[id, ch] : reader.channels()) {
-		if (ch.message_encoding == rec::kSerialEncoding || ch.message_encoding == rec::kUdpEncoding) {
-			ingest::NmeaSamplerConfig nc;
-			const std::string name = ch.topic.substr(ch.topic.rfind('/') + 1);
-			for (size_t i = 0; i < cfg_.sensors.serial.size(); i++) {
-				const SerialPortConfig &p = cfg_.sensors.serial[i];
-				if (p.name != name)
-					continue;
-				nc.source = (uint16_t)i;
-				nc.baud_bd = ch.message_encoding == rec::kSerialEncoding ? p.baud_bd : 0;
-				nc.latency_ns = (uint64_t)p.latency_ms * 1000000ULL;
-				nc.max_sentence_length = std::max(p.max_sentence_length, 164);
-				nc.require_checksum = p.require_checksum;
-			}
-			nmea_.emplace(id, ingest::NmeaSampler(nc));
-		} else if (ch.message_encoding == rec::kImuFifoEncoding) {
-			const auto chip_kv = ch.metadata.find("chip");
-			const bb_imu_chip *chip = bb_imu_chip_find(
-				chip_kv != ch.metadata.end() ? chip_kv->second.c_str() : ch.message_encoding.c_str());
-			auto get = [&](const char *k, int def) {
-				const auto it = ch.metadata.find(k);
-				return it == ch.metadata.end() ? def : std::atoi(it->second.c_str());
-			};
-			bb_imu_config ic{};
-			ic.odr_hz = get("odr_hz", cfg_.sensors.imu.odr_hz);
-			ic.accel_range_g = get("accel_range_g", cfg_.sensors.imu.accel_range_g);
-			ic.gyro_range_dps = get("gyro_range_dps", cfg_.sensors.imu.gyro_range_dps);
-			bb_imu_timestamper ts;
-			if (chip && bb_imu_timestamper_init(&ts, chip, &ic, 0, 0) == 0) {
-				ts.replay = 1;
-				imu_.emplace(id, ts);
-			}
-		} else if (ch.message_encoding == rec::kTruthEncoding) {
-			if (ch.topic == "/truth/ship")
-				truth_kind_[id] = kTruthShipCh;
-			else if (ch.topic.rfind("/truth/camera/", 0) == 0 && truth_kind_.end() == std::find_if(
-					 truth_kind_.begin(), truth_kind_.end(),
-					 [](const auto &kv) { return kv.second == kTruthCameraCh; }))
-				truth_kind_[id] = kTruthCameraCh; // the first camera only
-			else if (ch.topic.rfind("/truth/objects/", 0) == 0)
-				truth_kind_[id] = kTruthObjectsCh;
-		}
-	}
-	r_.has_truth = world_ && !truth_kind_.empty();
-	imu_buf_.resize(BB_IMU_MAX_BURST_SAMPLES);
-	sink_.gnss = [this](const bb_gnss_fix &f) {
-		r_.gnss_fixes++;
-		fusion_->addGnss(f);
-	};
-	sink_.heading = [this](const bb_heading &h) {
-		r_.headings++;
-		fusion_->addHeading(h);
-	};
-	return true;
 }
 
-void FusionReplay::onMessage(const mcap::Message &m)
+// Truth channels by their schema (bb.sim.TruthShip, ...), not their topic;
+// the first camera's only, as the overlay draws on the first camera.
+int TruthEvaluator::kindOf(const mcap::Message &m, const mcap::Reader &reader)
 {
-	if (auto it = nmea_.find(m.channel_id); it != nmea_.end()) {
-		it->second.feed(m.data.data(), m.data.size(), m.log_time_ns, sink_);
-		fusion_->advanceTo(m.log_time_ns);
-		return;
+	const auto known = truth_kind_.find(m.channel_id);
+	if (known != truth_kind_.end())
+		return known->second;
+	int kind = 0;
+	const auto ch = reader.channels().find(m.channel_id);
+	if (ch != reader.channels().end() && ch->second.message_encoding == rec::kTruthEncoding) {
+		const auto sc = reader.schemas().find(ch->second.schema_id);
+		const std::string name = sc == reader.schemas().end() ? std::string() : sc->second.name;
+		if (name == "bb.sim.TruthShip")
+			kind = kTruthShipCh;
+		else if (name == "bb.sim.TruthCamera" && !have_cam_channel_)
+			kind = kTruthCameraCh, have_cam_channel_ = true;
+		else if (name == "bb.sim.TruthObject" && !have_obj_channel_)
+			kind = kTruthObjectsCh, have_obj_channel_ = true;
 	}
-	if (auto it = imu_.find(m.channel_id); it != imu_.end()) {
-		const int n = bb_imu_timestamper_feed(&it->second, m.data.data(), m.data.size(), m.log_time_ns, 0,
-						      imu_buf_.data(), imu_buf_.size());
-		for (int i = 0; i < n; i++)
-			fusion_->addImu(imu_buf_[i]);
-		r_.imu_samples += n > 0 ? n : 0;
-		return;
-	}
-	const auto tk = truth_kind_.find(m.channel_id);
-	if (tk == truth_kind_.end() || !world_)
-		return;
-	if (tk->second == kTruthShipCh)
-		onTruthShip(m.data.data(), m.data.size());
-	else if (tk->second == kTruthCameraCh)
-		onTruthCamera(m.data.data(), m.data.size());
-	else
+	truth_kind_[m.channel_id] = kind;
+	return kind;
+}
+
+void TruthEvaluator::onMessage(const mcap::Message &m, const mcap::Reader &reader, const fusion::Fusion &f)
+{
+	const int kind = world_ ? kindOf(m, reader) : 0;
+	if (kind == kTruthShipCh)
+		onTruthShip(m.data.data(), m.data.size(), f);
+	else if (kind == kTruthCameraCh)
+		onTruthCamera(m.data.data(), m.data.size(), f);
+	else if (kind == kTruthObjectsCh)
 		onTruthObjects(m.data.data(), m.data.size());
 }
 
-void FusionReplay::onTruthShip(const uint8_t *data, size_t len)
+int evaluateRecording(mcap::Reader &reader, FusionReplayResult *out, std::string *why)
+{
+	Config cfg;
+	int ret = ingest::recordedConfig(reader.metadata(), &cfg, why);
+	if (ret < 0)
+		return ret;
+	std::string scenario_yaml;
+	for (const auto &[name, kv] : reader.metadata())
+		if (name == rec::kScenarioMetadata && kv.count("yaml"))
+			scenario_yaml = kv.at("yaml");
+	pipeline::Pipeline p(cfg, nullptr);
+	ingest::RecordingRouter router(cfg);
+	TruthEvaluator ev(cfg, scenario_yaml);
+	pipeline::ReplayHooks hooks;
+	hooks.before = [&](const mcap::Message &m) { ev.onMessage(m, reader, p.fusion()); };
+	ret = pipeline::replayRecording(reader, p, router, hooks);
+	p.flush();
+	FusionReplayResult &r = ev.result();
+	r.has_truth = ev.hasTruth();
+	r.status = p.fusion().status();
+	r.imu_samples = p.stats().imu_samples;
+	r.gnss_fixes = p.stats().gnss_fixes;
+	r.headings = p.stats().headings;
+	*out = std::move(r);
+	if (ret < 0)
+		*why = "read error";
+	return ret;
+}
+
+void TruthEvaluator::onTruthShip(const uint8_t *data, size_t len, const fusion::Fusion &f)
 {
 	sim::TruthShip t;
 	if (!sim::unpackTruth(data, len, 0, &t))
@@ -201,7 +169,7 @@ void FusionReplay::onTruthShip(const uint8_t *data, size_t len)
 	if (t.t_mono_ns < next_eval_ns_)
 		return;
 	next_eval_ns_ += kEvalPeriodNs;
-	const fusion::PoseEstimate e = fusion_->poseAt(t.t_mono_ns);
+	const fusion::PoseEstimate e = f.poseAt(t.t_mono_ns);
 	if (!e.valid)
 		return;
 
@@ -266,7 +234,7 @@ void FusionReplay::onTruthShip(const uint8_t *data, size_t len)
 	r_.series.push_back(s);
 }
 
-void FusionReplay::onTruthCamera(const uint8_t *data, size_t len)
+void TruthEvaluator::onTruthCamera(const uint8_t *data, size_t len, const fusion::Fusion &f)
 {
 	sim::TruthCamera c;
 	if (!sim::unpackTruth(data, len, 0, &c))
@@ -275,11 +243,11 @@ void FusionReplay::onTruthCamera(const uint8_t *data, size_t len)
 	p_e_ec_true_ = world_->ecefFromWorld(p_w);
 	R_e_c_true_ = world_->R_e_w() * fromQuat(c.q_w_c);
 	cam_t_ns_ = c.t_mono_ns;
-	cam_est_ = fusion_->poseAt(c.t_mono_ns);
+	cam_est_ = f.poseAt(c.t_mono_ns);
 	have_cam_ = true;
 }
 
-void FusionReplay::onTruthObjects(const uint8_t *data, size_t len)
+void TruthEvaluator::onTruthObjects(const uint8_t *data, size_t len)
 {
 	sim::TruthObjectsHeader h;
 	if (!have_cam_ || !cam_est_.valid || !sim::unpackTruth(data, len, 0, &h) || h.t_mono_ns != cam_t_ns_)
@@ -303,12 +271,4 @@ void FusionReplay::onTruthObjects(const uint8_t *data, size_t len)
 	}
 }
 
-FusionReplayResult FusionReplay::finish()
-{
-	for (auto &[id, s] : nmea_)
-		s.flush(sink_);
-	r_.status = fusion_->status();
-	return r_;
-}
-
-} // namespace bb::app
+} // namespace bb::eval

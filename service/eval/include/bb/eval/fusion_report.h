@@ -4,15 +4,15 @@
 // and markdown with RMS and 95th-percentile errors against the targets.
 #pragma once
 
-#include "fusion_replay.h"
+#include <bb/eval/fusion_eval.h>
 
 #include <ostream>
 #include <string>
 
-namespace bb::app {
+namespace bb::eval {
 
 // Errors are summarised over the whole run and after settle_s (the filter's
 // convergence from its initial uncertainty). Returns 0 or -errno.
 int writeFusionReport(const std::string &dir, const FusionReplayResult &r, double settle_s, std::ostream &log);
 
-} // namespace bb::app
+} // namespace bb::eval
