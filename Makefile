@@ -13,7 +13,7 @@ GEN     := -G Ninja
 SYSROOT := $(CURDIR)/build/sysroot-arm64
 CTEST   := ctest --output-on-failure --no-tests=error -j$(JOBS)
 
-.PHONY: all deps build demo test test-host test-asan test-aarch64 test-fuzz bench clean
+.PHONY: all deps build demo test test-host test-asan test-aarch64 test-fuzz bench clean update-golden
 
 all: build
 
@@ -28,6 +28,12 @@ build: deps build/build.ninja
 
 demo: build
 	sh tools/demo.sh
+
+# The one way goldens change: rewrite them from the host build, then show
+# what changed. Review the diff; commit it with the reason it is right.
+update-golden: build
+	$(CMAKE) --build build --target update-golden
+	git diff --stat -- tests/replay/golden tests/data/nmea-gpsd
 
 test: deps test-host test-asan test-aarch64 test-fuzz
 	@echo "make test: host, sanitizer, aarch64 (QEMU) and fuzz suites passed"

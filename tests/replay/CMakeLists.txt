@@ -30,6 +30,9 @@ add_custom_target(update-golden DEPENDS bridgebox
 if(TARGET update-golden-nmea)
   add_dependencies(update-golden update-golden-nmea)
 endif()
+if(TARGET update-golden-trace)
+  add_dependencies(update-golden update-golden-trace)
+endif()
 
 set(demo ${BB_REC_DIR}/demo-file-sources.mcap)
 bb_add_golden(info_demo ARGS "info|{INPUT}" INPUT ${demo})
