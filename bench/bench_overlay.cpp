@@ -36,11 +36,11 @@ double medianMs(int reps, const std::function<void()> &f)
 	return t[t.size() / 2];
 }
 
-fusion::PoseEstimate pose()
+pose::PoseEstimate shipPose()
 {
-	fusion::PoseEstimate p;
+	pose::PoseEstimate p;
 	p.valid = p.has_tilt = true;
-	p.mode = fusion::FusionMode::kAligned;
+	p.mode = pose::FusionMode::kAligned;
 	p.heading_deg = 80;
 	const double lat = -25.5, lon = -48.4;
 	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(lat, lon);
@@ -57,7 +57,7 @@ fusion::PoseEstimate pose()
 overlay::FrameInput scene()
 {
 	overlay::FrameInput in;
-	in.pose = pose();
+	in.pose = shipPose();
 	in.own.valid = true;
 	in.own.lat_deg = -25.5;
 	in.own.lon_deg = -48.4;

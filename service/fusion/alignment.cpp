@@ -90,7 +90,7 @@ bool Fusion::tryAlign(const bb_imu_sample &s)
 
 	aligned_ = true;
 	history_.clear();
-	history_.push_back(x_);
+	pushHistory(kf_.P.topLeftCorner<9, 9>());
 	// Measurements older than the alignment are spent.
 	while (!pending_.empty() && pending_.begin()->first <= x_.t_ns)
 		pending_.erase(pending_.begin());

@@ -2,7 +2,8 @@
 // The delay queue (PX4 EKF2's delayed-state fusion, docs/FUSION.md, 3): the
 // filter runs delay_horizon_s behind the newest IMU sample, measurements wait
 // ordered by their time of validity and are fused when the filter reaches
-// that time, and the filter's states are kept for poseAt() in the past.
+// that time, and the filter's states, with their covariance, go into the
+// pose history for poseAt() in the past.
 #include <bb/fusion/fusion.h>
 
 #include "error_model.h"
@@ -71,12 +72,12 @@ void Fusion::processImu(const bb_imu_sample &s)
 	last_accel_ = accel;
 	last_gyro_ = gyro;
 	status_.imu.fused++;
+	// The covariance at the sample's time before the updates made there:
+	// a frame between the previous sample and this one must not get the
+	// certainty of a fix that became valid after it (bb/pose/pose_history.h).
+	const pose::PoseCovariance P_prior = kf_.P.topLeftCorner<9, 9>();
 	fuseDue(x_.t_ns);
-
-	history_.push_back(x_);
-	const uint64_t keep_ns = (uint64_t)((p_.delay_horizon_s + 2.0) * 1e9);
-	while (!history_.empty() && history_.front().t_ns + keep_ns < x_.t_ns)
-		history_.pop_front();
+	pushHistory(P_prior);
 }
 
 void Fusion::fuseDue(uint64_t t_ns)

@@ -14,6 +14,11 @@ Fusion::Fusion(const FusionParams &p) : p_(p)
 {
 	R_i_s_ = p_.R_s_imu.transpose();
 	l_i_sa_ = R_i_s_ * (p_.p_s_sa_m - p_.p_s_si_m);
+	extrinsics_.R_i_s = R_i_s_;
+	extrinsics_.p_s_si_m = p_.p_s_si_m;
+	extrinsics_.R_s_c = p_.R_s_c;
+	extrinsics_.p_s_sc_m = p_.p_s_sc_m;
+	history_.setKeep((uint64_t)((p_.delay_horizon_s + 2.0) * 1e9));
 	imu_less_ = !p_.imu_enabled;
 }
 

@@ -83,8 +83,7 @@ PoseEstimate Fusion::imuLessPose(uint64_t t_ns) const
 	e.R_e_s = R_e_n * R_n_b * rotationShipFromBody().transpose();
 	e.p_e_es_m = p_a - e.R_e_s * p_.p_s_sa_m;
 	e.v_e_es_m_s = il_v_e_m_s_;
-	e.R_e_c = e.R_e_s * p_.R_s_c;
-	e.p_e_ec_m = e.p_e_es_m + e.R_e_s * p_.p_s_sc_m;
+	pose::applyCamera(extrinsics_, &e);
 	e.roll_deg = 0;
 	e.pitch_deg = 0;
 	e.heading_deg = rad2deg(eu.yaw_rad);

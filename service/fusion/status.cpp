@@ -10,41 +10,6 @@
 
 namespace bb::fusion {
 
-const char *modeName(FusionMode m)
-{
-	switch (m) {
-	case FusionMode::kInitialising:
-		return "INITIALISING";
-	case FusionMode::kAligned:
-		return "ALIGNED";
-	case FusionMode::kDegraded:
-		return "DEGRADED";
-	case FusionMode::kFailed:
-		return "FAILED";
-	}
-	return "?";
-}
-
-std::string reasonsText(uint32_t r)
-{
-	static const std::pair<uint32_t, const char *> names[] = {
-		{kReasonAligning, "ALIGNING"},        {kReasonNoImu, "NO IMU"},
-		{kReasonImuGap, "IMU GAP"},           {kReasonNoGnss, "NO GNSS"},
-		{kReasonGnssRejected, "GNSS REJECTED"}, {kReasonGnssFrozen, "GNSS FROZEN"},
-		{kReasonNoHeading, "HEADING LOST"},   {kReasonHeadingRejected, "HEADING REJECTED"},
-		{kReasonHeadingFrozen, "HEADING FROZEN"},
-	};
-	std::string s;
-	for (const auto &n : names) {
-		if (r & n.first) {
-			if (!s.empty())
-				s += ", ";
-			s += n.second;
-		}
-	}
-	return s;
-}
-
 double Fusion::headingTimeout() const
 {
 	// The sensor's own rate: a 1 Hz compass is not "lost" after 1 s.

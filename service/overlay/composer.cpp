@@ -95,7 +95,7 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 	f.s = &s_;
 	f.measure = &measure_;
 	f.pal = palette(s_.palette);
-	const fusion::PoseEstimate &p = in.pose;
+	const pose::PoseEstimate &p = in.pose;
 
 	// Integrity: no pose, no world-relative symbol; an uncertain attitude
 	// fades them; either way the banner says why.
@@ -109,7 +109,7 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 		f.pal.world_alpha = 0.3f;
 		st.faded = true;
 	}
-	const std::string reasons = fusion::reasonsText(p.reasons);
+	const std::string reasons = pose::reasonsText(p.reasons);
 	if (!reasons.empty())
 		banner += (banner.empty() ? "" : " \xe2\x80\x94 ") + reasons; // em dash
 	st.banner = banner;

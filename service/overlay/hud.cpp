@@ -77,7 +77,7 @@ void drawStatePanel(const Frame &f, const FrameInput &in, DrawList *out, Box *re
 {
 	const OverlaySettings &s = *f.s;
 	const OwnShipState &o = in.own;
-	const fusion::PoseEstimate &p = in.pose;
+	const pose::PoseEstimate &p = in.pose;
 	char b[512];
 	auto ll = [](double v, char pos, char neg) {
 		char t[32];
@@ -97,7 +97,7 @@ void drawStatePanel(const Frame &f, const FrameInput &in, DrawList *out, Box *re
 		text = "position unknown\n";
 	}
 	std::snprintf(b, sizeof b, "%s  %s  att %.2f\xc2\xb0  pos %.1f m", o.fix.empty() ? "no fix" : o.fix.c_str(),
-		      fusion::modeName(p.mode), p.valid ? p.sigma_att_max_deg() : 0.0,
+		      pose::modeName(p.mode), p.valid ? p.sigma_att_max_deg() : 0.0,
 		      p.valid ? std::hypot(p.sigma_pos_ned_m.x(), p.sigma_pos_ned_m.y()) : 0.0);
 	text += b;
 	if (in.stale_targets > 0) {

@@ -19,12 +19,12 @@ namespace {
 constexpr double kLat = -25.49, kLon = -48.49, kCamH = 44.2;
 
 // A level camera kCamH above the sea, looking along heading_deg.
-fusion::PoseEstimate pose(double heading_deg, double sigma_deg = 0.05)
+pose::PoseEstimate shipPose(double heading_deg, double sigma_deg = 0.05)
 {
-	fusion::PoseEstimate p;
+	pose::PoseEstimate p;
 	p.valid = true;
 	p.has_tilt = true;
-	p.mode = fusion::FusionMode::kAligned;
+	p.mode = pose::FusionMode::kAligned;
 	p.heading_deg = heading_deg;
 	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(kLat, kLon);
 	const Eigen::Matrix3d R_n_b = rotationFromEulerZyx({0, 0, deg2rad(heading_deg)});
@@ -79,7 +79,7 @@ TEST(Composer, TargetBoxIsCentredOnItsProjection)
 	s.grid = s.range_rings = s.trajectory = s.horizon = s.heading_tape = s.state_panel = s.zoom = false;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = pose(0);
+	in.pose = shipPose(0);
 	in.targets = {aidAt(1, 1000, 0, "P1")};
 	DrawList dl;
 	Composer::Stats st;
@@ -108,7 +108,7 @@ TEST(Composer, NothingBehindTheCameraOrBeyondTheHorizon)
 	s.state_panel = false;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = pose(0);
+	in.pose = shipPose(0);
 	// Astern, and 40 km ahead (horizon of a 44 m camera: 23.7 km).
 	in.targets = {aidAt(1, -800, 0, "astern"), aidAt(2, 40000, 0, "far")};
 	DrawList dl;
@@ -125,7 +125,7 @@ TEST(Composer, LabelsNeverOverlapAndStayPut)
 	s.grid = s.range_rings = s.trajectory = s.horizon = s.zoom = false;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = pose(0);
+	in.pose = shipPose(0);
 	for (int i = 0; i < 30; i++) // a crowded row of buoys
 		in.targets.push_back(aidAt(10 + i, 1500 + 7 * i, -300 + 20 * i, ("B" + std::to_string(i)).c_str()));
 	DrawList a, b;
@@ -164,9 +164,9 @@ TEST(Composer, UncertainAttitudeFadesAndSaysSo)
 	OverlaySettings s;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = pose(0, 2.5);
-	in.pose.mode = fusion::FusionMode::kDegraded;
-	in.pose.reasons = fusion::kReasonNoImu;
+	in.pose = shipPose(0, 2.5);
+	in.pose.mode = pose::FusionMode::kDegraded;
+	in.pose.reasons = pose::kReasonNoImu;
 	in.targets = {aidAt(1, 1000, 0, "P1")};
 	DrawList dl;
 	Composer::Stats st;
@@ -178,7 +178,7 @@ TEST(Composer, UncertainAttitudeFadesAndSaysSo)
 		if (l.colour.a > 0.5f)
 			ADD_FAILURE() << "a world-relative line is drawn at full strength";
 	// Without a pose: no world-relative symbol at all.
-	in.pose = fusion::PoseEstimate{};
+	in.pose = pose::PoseEstimate{};
 	c.compose(in, &dl, &st);
 	EXPECT_FALSE(st.world_symbols);
 	EXPECT_EQ(st.targets_drawn, 0);
@@ -191,7 +191,7 @@ TEST(Composer, HorizonAndGridLieOnTheSea)
 	s.highlight = s.range_rings = s.trajectory = s.heading_tape = s.state_panel = false;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = pose(90);
+	in.pose = shipPose(90);
 	DrawList dl;
 	c.compose(in, &dl);
 	// The horizon of a level camera 44.2 m up dips by sqrt(2h/R) = 0.213 deg
@@ -222,7 +222,7 @@ TEST(Composer, NightPaletteHasNoWhite)
 	s.palette = 2;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = pose(0);
+	in.pose = shipPose(0);
 	in.own.valid = true;
 	in.own.sog_m_s = 6;
 	in.own.cog_deg = 0;

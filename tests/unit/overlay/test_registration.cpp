@@ -62,7 +62,7 @@ TEST(Registration, TruePoseHighlightsEveryVisibleBuoyWithinHalfAPixel)
 			obj_ch = id;
 	}
 	ASSERT_TRUE(cam_ch && obj_ch);
-	fusion::PoseEstimate pose;
+	pose::PoseEstimate pose;
 	uint64_t pose_t = 0;
 	size_t checked = 0;
 	double worst = 0;
@@ -71,9 +71,9 @@ TEST(Registration, TruePoseHighlightsEveryVisibleBuoyWithinHalfAPixel)
 		if (m.channel_id == cam_ch) {
 			sim::TruthCamera tc;
 			ASSERT_TRUE(sim::unpackTruth(m.data.data(), m.data.size(), 0, &tc));
-			pose = fusion::PoseEstimate{};
+			pose = pose::PoseEstimate{};
 			pose.valid = pose.has_tilt = true;
-			pose.mode = fusion::FusionMode::kAligned;
+			pose.mode = pose::FusionMode::kAligned;
 			pose.p_e_ec_m = world.ecefFromWorld({tc.p_w_wc_m[0], tc.p_w_wc_m[1], tc.p_w_wc_m[2]});
 			pose.R_e_c = world.R_e_w() *
 				     Eigen::Quaterniond(tc.q_w_c[0], tc.q_w_c[1], tc.q_w_c[2], tc.q_w_c[3]).normalized().toRotationMatrix();

@@ -9,7 +9,9 @@
 // in a queue ordered by their time of validity and are fused when the
 // filter reaches that time, so a GNSS fix that arrives 200 ms late is fused
 // at the time it was true, not at its arrival. poseAt(t) predicts from the
-// filter's state through the buffered IMU samples to t.
+// filter's state through the buffered IMU samples to t; for a t in the
+// filter's past it interpolates the pose history (bb_pose), whose states
+// keep the covariance of their own time.
 //
 // Without an IMU (or when it fails) the box still knows where it is and
 // where it points in azimuth: position and velocity from GNSS, heading from
@@ -20,6 +22,9 @@
 #include <bb/fusion/error_state.h>
 #include <bb/fusion/nav_state.h>
 #include <bb/fusion/params.h>
+#include <bb/pose/extrinsics.h>
+#include <bb/pose/pose_estimate.h>
+#include <bb/pose/pose_history.h>
 #include <bb/sample.h>
 
 #include <Eigen/Core>
@@ -32,23 +37,22 @@
 
 namespace bb::fusion {
 
-enum class FusionMode { kInitialising, kAligned, kDegraded, kFailed };
-
-// Why the filter is not simply ALIGNED (bits of FusionStatus::reasons).
-enum FusionReason : uint32_t {
-	kReasonNoImu = 1u << 0,          // no IMU configured or IMU lost: no roll/pitch
-	kReasonNoGnss = 1u << 1,         // no usable fix within gnss_timeout_s
-	kReasonGnssRejected = 1u << 2,   // fixes arrive but fail the innovation gate
-	kReasonGnssFrozen = 1u << 3,     // identical fixes while moving
-	kReasonNoHeading = 1u << 4,      // no heading within heading_timeout_s
-	kReasonHeadingRejected = 1u << 5,
-	kReasonHeadingFrozen = 1u << 6,
-	kReasonImuGap = 1u << 7,         // a gap in the IMU samples in the last second
-	kReasonAligning = 1u << 8,       // waiting for IMU levelling, a fix and a heading
-};
-
-std::string reasonsText(uint32_t reasons); // "NO GNSS, HEADING FROZEN"
-const char *modeName(FusionMode m);        // "INITIALISING", ...
+// The pose types live in the pose module (bb_pose), which the overlay
+// reads without the filter; the filter's own names for them.
+using pose::FusionMode;
+using pose::FusionReason;
+using pose::kReasonNoImu;
+using pose::kReasonNoGnss;
+using pose::kReasonGnssRejected;
+using pose::kReasonGnssFrozen;
+using pose::kReasonNoHeading;
+using pose::kReasonHeadingRejected;
+using pose::kReasonHeadingFrozen;
+using pose::kReasonImuGap;
+using pose::kReasonAligning;
+using pose::modeName;
+using pose::reasonsText;
+using pose::PoseEstimate;
 
 struct SensorCounters {
 	uint64_t received = 0, fused = 0, rejected = 0, late = 0, invalid = 0, frozen = 0;
@@ -59,28 +63,6 @@ struct FusionStatus {
 	uint32_t reasons = kReasonAligning;
 	SensorCounters imu, gnss, heading;
 	uint64_t imu_gaps = 0, gnss_resets = 0;
-};
-
-// Ship and camera pose at one time, with 1-sigma uncertainties.
-struct PoseEstimate {
-	bool valid = false;               // false before the first alignment
-	uint64_t t_ns = 0;
-	uint64_t extrapolated_ns = 0;     // beyond the newest IMU sample (0 if within)
-	FusionMode mode = FusionMode::kInitialising;
-	uint32_t reasons = 0;
-	bool has_tilt = false;            // roll/pitch measured (false without an IMU)
-
-	Eigen::Matrix3d R_e_s = Eigen::Matrix3d::Identity(); // ship axes -> ECEF
-	Eigen::Vector3d p_e_es_m = Eigen::Vector3d::Zero();  // ship frame origin
-	Eigen::Vector3d v_e_es_m_s = Eigen::Vector3d::Zero();
-	Eigen::Matrix3d R_e_c = Eigen::Matrix3d::Identity(); // camera axes -> ECEF
-	Eigen::Vector3d p_e_ec_m = Eigen::Vector3d::Zero();
-	double roll_deg = 0, pitch_deg = 0, heading_deg = 0; // ZYX of the FRD ship body in NED
-	Eigen::Vector3d sigma_att_ned_deg = Eigen::Vector3d::Zero(); // rotation error about N, E, D
-	Eigen::Vector3d sigma_pos_ned_m = Eigen::Vector3d::Zero();
-	Eigen::Matrix3d P_att_e = Eigen::Matrix3d::Zero();   // attitude error covariance, ECEF, rad^2
-	Eigen::Matrix3d P_pos_e = Eigen::Matrix3d::Zero();   // IMU position covariance, ECEF, m^2
-	double sigma_att_max_deg() const { return sigma_att_ned_deg.maxCoeff(); }
 };
 
 class Fusion
@@ -96,6 +78,10 @@ public:
 	void advanceTo(uint64_t t_ns);
 
 	PoseEstimate poseAt(uint64_t t_ns) const;
+	// The filter's states with the covariance of their time, as it pushed
+	// them after each step (the past poseAt() interpolates).
+	const pose::PoseHistory &poseHistory() const { return history_; }
+	const pose::Extrinsics &extrinsics() const { return extrinsics_; }
 	const FusionStatus &status() const { return status_; }
 	const FusionParams &params() const { return p_; }
 
@@ -112,7 +98,7 @@ private:
 	//   gnss_update.cpp    GNSS position and velocity updates
 	//   heading_update.cpp true and magnetic headings, their update
 	//   imu_less.cpp       the estimate without an IMU
-	//   pose.cpp           poseAt() and the pose of a state
+	//   pose.cpp           poseAt(): the history, or the prediction ahead
 	//   status.cpp         mode and reasons
 	struct Pending {
 		enum Kind { kGnss, kHeading } kind;
@@ -139,13 +125,15 @@ private:
 	void imuLessHeading(const bb_heading &h);
 	PoseEstimate imuLessPose(uint64_t t_ns) const;
 	// pose.cpp
-	PoseEstimate fromState(const NavState &s, const Covariance &P, uint64_t t_ns) const;
+	static pose::PoseSample sampleOf(const NavState &s, const Covariance &P, const pose::PoseCovariance &P_prior);
+	void pushHistory(const pose::PoseCovariance &P_prior);
 	// status.cpp
 	void updateStatus(uint64_t t_ns);
 	double headingTimeout() const;
 
 	FusionParams p_;
 	Eigen::Matrix3d R_i_s_;  // ship axes into chip axes
+	pose::Extrinsics extrinsics_; // IMU and camera in the ship frame
 	Eigen::Vector3d l_i_sa_; // antenna lever arm from the IMU, chip axes
 	FusionStatus status_;
 
@@ -159,7 +147,7 @@ private:
 
 	std::deque<bb_imu_sample> imu_queue_;       // newer than x_.t_ns
 	std::multimap<uint64_t, Pending> pending_;  // by time of validity
-	std::deque<NavState> history_;              // filter states, oldest first
+	pose::PoseHistory history_;                 // filter states with their covariance
 	uint64_t newest_imu_ns_ = 0;
 	uint64_t newest_ns_ = 0;
 

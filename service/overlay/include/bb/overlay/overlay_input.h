@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 // What the composer needs to know for one frame, as plain values: the pose
-// of the camera at the frame's time (from fusion), own ship's state, the
+// of the camera at the frame's time (from the pose module), own ship's state, the
 // targets (from service/nav), and the settings. The pipeline fills it.
 #pragma once
 
 #include <bb/core/camera_model.h>
-#include <bb/fusion/fusion.h>
+#include <bb/pose/pose_estimate.h>
 
 #include <Eigen/Core>
 
@@ -67,7 +67,7 @@ struct OverlaySettings {
 
 struct FrameInput {
 	uint64_t t_ns = 0;
-	fusion::PoseEstimate pose;           // at t_ns; camera and ship
+	pose::PoseEstimate pose;             // at t_ns; camera and ship
 	double sea_height_m = 0;             // ellipsoidal height of the sea surface here
 	OwnShipState own;
 	std::vector<OverlayTarget> targets;
