@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The bridgebox service, C++17. One library per module; only app/ may open
-# files and devices, read clocks, start threads or read configuration files.
+# files and devices, read clocks, start threads or read configuration files
+# (and live/, the live sources that app's run and record share).
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -10,8 +11,10 @@ add_subdirectory(config)
 add_subdirectory(log)
 add_subdirectory(render)
 add_subdirectory(capture)
+add_subdirectory(pose)
 add_subdirectory(fusion)
 add_subdirectory(ingest)
+add_subdirectory(live)
 add_subdirectory(overlay)
 add_subdirectory(nav)
 add_subdirectory(output)

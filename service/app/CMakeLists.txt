@@ -10,14 +10,23 @@ if(GIT_FOUND)
 endif()
 configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.h @ONLY)
 
+# bb_app: every subcommand that both binaries have. The simulator's
+# commands and `replay --report` are the sources of `bridgebox` alone; the
+# box binary gets not_in_box.cpp in their place, so that it links neither
+# bb_sim nor bb_eval (tests/unit/app checks its symbols).
 add_library(bb_app STATIC
-  cli.cpp cmd_config.cpp cmd_decode.cpp cmd_frames.cpp cmd_info.cpp cmd_probe.cpp cmd_record.cpp cmd_run.cpp cmd_replay.cpp cmd_sim.cpp cmd_version.cpp
-  gl_frame_renderer.cpp imu_polling.cpp load_config.cpp replay_out.cpp record_sources.cpp recorder.cpp recording_setup.cpp run_inputs.cpp run_recorder.cpp serial_input.cpp recording_scan.cpp)
+  cli.cpp cmd_config.cpp cmd_decode.cpp cmd_frames.cpp cmd_info.cpp cmd_probe.cpp cmd_record.cpp cmd_run.cpp cmd_replay.cpp cmd_version.cpp
+  load_config.cpp)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 target_include_directories(bb_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(bb_app PUBLIC bb_config bb_log bb_core bb_serial bb_nmea bb_ais bb_sim bb_fusion bb_ingest bb_imu bb_capture bb_camera bb_gpio bb_pipeline bb_eval bb_picture_sinks bb_overlay bb_overlay_render bb_render_egl bb_video bb_common
+target_link_libraries(bb_app PUBLIC bb_config bb_log bb_core bb_serial bb_nmea bb_ais bb_fusion bb_ingest bb_imu bb_capture bb_camera bb_gpio bb_live bb_pipeline bb_picture_sinks bb_gl_frame_renderer bb_overlay bb_overlay_render bb_render_egl bb_video bb_common
   PRIVATE ${OpenCV_LIBS} bb_build_flags)
 target_include_directories(bb_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
-add_executable(bridgebox main.cpp)
-target_link_libraries(bridgebox PRIVATE bb_app bb_build_flags)
+# bridgebox: for users and development machines, with `bridgebox sim`.
+add_executable(bridgebox main.cpp cmd_sim.cpp replay_report.cpp)
+target_link_libraries(bridgebox PRIVATE bb_app bb_sim bb_eval bb_build_flags)
+
+# bridgebox-box: what the box runs, without the simulator and the evaluation.
+add_executable(bridgebox-box main.cpp not_in_box.cpp)
+target_link_libraries(bridgebox-box PRIVATE bb_app bb_build_flags)

@@ -2,9 +2,9 @@
 // bridgebox frames FILE.mcap --out DIR: the camera frames of a recording as
 // JPEG files (NNNNNN-<camera>.jpg), to look at what a camera saw.
 #include "cli.h"
-#include "recording_scan.h"
 
 #include <bb/log/channels.h>
+#include <bb/log/recording_scan.h>
 
 #include <cstdio>
 #include <getopt.h>
@@ -39,7 +39,7 @@ int cmdFrames(int argc, char **argv)
 	if (out.empty() || optind + 1 != argc)
 		return usage(kUsage, false);
 	mcap::Reader reader;
-	if (openRecording(reader, argv[optind], "frames") < 0)
+	if (mcap::openRecording(reader, argv[optind], "frames") < 0)
 		return kExitBadInput;
 	mkdir(out.c_str(), 0755);
 	mcap::Message m;
@@ -74,8 +74,8 @@ int cmdFrames(int argc, char **argv)
 	if (bad)
 		std::printf(" (%llu frame messages unreadable)", (unsigned long long)bad);
 	std::printf("\n");
-	printDamage(stdout, reader);
-	return recordingExitCode(reader, messages, r);
+	mcap::printDamage(stdout, reader);
+	return mcap::recordingExitCode(reader, messages, r);
 }
 
 } // namespace bb::app

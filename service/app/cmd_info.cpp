@@ -2,9 +2,9 @@
 // bridgebox info FILE.mcap: what a recording holds, read sequentially so that
 // a truncated file (power loss) is described up to its last complete message.
 #include "cli.h"
-#include "recording_scan.h"
 
 #include <bb/err.h>
+#include <bb/log/recording_scan.h>
 
 #include <cstdio>
 #include <sys/stat.h>
@@ -41,30 +41,30 @@ int cmdInfo(int argc, char **argv)
 		return usage(kUsage, wantsHelp(argc, argv));
 	const std::string path = argv[1];
 	mcap::Reader reader;
-	int ret = openRecording(reader, path, "info");
+	int ret = mcap::openRecording(reader, path, "info");
 	if (ret < 0)
 		return kExitBadInput;
-	RecordingScan scan;
-	ret = scanRecording(reader, &scan);
+	mcap::RecordingScan scan;
+	ret = mcap::scanRecording(reader, &scan);
 
 	struct stat st {};
 	stat(path.c_str(), &st);
 	std::printf("file: %s (%lld bytes)\n", path.c_str(), (long long)st.st_size);
 	std::printf("profile: %s\n", reader.profile().c_str());
-	std::printf("state: %s\n", recordingState(reader));
+	std::printf("state: %s\n", mcap::recordingState(reader));
 	std::printf("messages: %llu\n", (unsigned long long)scan.messages);
 	std::printf("duration_s: %s\n",
-		    formatSeconds(scan.last_log_time_ns - scan.first_log_time_ns).c_str());
+		    mcap::formatSeconds(scan.last_log_time_ns - scan.first_log_time_ns).c_str());
 	std::printf("channels:\n");
 	for (const auto &[id, ch] : reader.channels()) {
-		const ChannelTally t = scan.per_channel.count(id) ? scan.per_channel[id] : ChannelTally{};
+		const mcap::ChannelTally t = scan.per_channel.count(id) ? scan.per_channel[id] : mcap::ChannelTally{};
 		std::printf("  [%u] %s (%s): %llu messages, %llu bytes", id, ch.topic.c_str(),
 			    ch.message_encoding.c_str(), (unsigned long long)t.messages,
 			    (unsigned long long)t.bytes);
 		if (t.messages)
 			std::printf(", %s..%s s",
-				    formatSeconds(t.first_log_time_ns - scan.first_log_time_ns).c_str(),
-				    formatSeconds(t.last_log_time_ns - scan.first_log_time_ns).c_str());
+				    mcap::formatSeconds(t.first_log_time_ns - scan.first_log_time_ns).c_str(),
+				    mcap::formatSeconds(t.last_log_time_ns - scan.first_log_time_ns).c_str());
 		if (t.out_of_order)
 			std::printf(", %llu out of order", (unsigned long long)t.out_of_order);
 		std::printf("\n");
@@ -74,10 +74,10 @@ int cmdInfo(int argc, char **argv)
 	std::printf("metadata:\n");
 	for (const auto &[name, kv] : reader.metadata())
 		printMetadataLine(name, kv);
-	printDamage(stdout, reader);
+	mcap::printDamage(stdout, reader);
 	if (ret < 0)
 		std::fprintf(stderr, "bridgebox info: %s: read error: %s\n", path.c_str(), bb_strerror(ret));
-	return recordingExitCode(reader, scan.messages, ret);
+	return mcap::recordingExitCode(reader, scan.messages, ret);
 }
 
 } // namespace bb::app

@@ -2,7 +2,8 @@
 // bridgebox record: the configured sensors' raw data to an MCAP file.
 #include "cli.h"
 #include "load_config.h"
-#include "recorder.h"
+
+#include <bb/live/recorder.h>
 
 #include <atomic>
 #include <csignal>
@@ -41,7 +42,8 @@ int cmdRecord(int argc, char **argv)
 		{"help", no_argument, nullptr, 'h'},
 		{nullptr, 0, nullptr, 0},
 	};
-	RecordOptions ro;
+	live::RecordOptions ro;
+	ro.version = versionString();
 	int c;
 	optind = 1;
 	while ((c = getopt_long(argc, argv, "c:o:d:h", opts, nullptr)) != -1) {
@@ -74,9 +76,9 @@ int cmdRecord(int argc, char **argv)
 	sigaction(SIGINT, &sa, nullptr);
 	sigaction(SIGTERM, &sa, nullptr);
 
-	RecordResult result;
-	const int ret = runRecorder(cfg, ro, &g_stop, &result, std::cerr);
-	for (const PortStats &p : result.ports)
+	live::RecordResult result;
+	const int ret = live::runRecorder(cfg, ro, &g_stop, &result, std::cerr);
+	for (const live::PortStats &p : result.ports)
 		std::printf("%s: %llu bytes in %llu reads%s, %llu reopens, %llu failed opens; %llu sentences framed, "
 			    "%llu decoded, %llu rejected, %llu GNSS fixes\n",
 			    p.name.c_str(), (unsigned long long)p.bytes, (unsigned long long)p.reads,

@@ -6,12 +6,11 @@
 // golden for tests); wall-clock figures go to stderr. What the reader lost
 // is reported; exit 0 clean, 1 damaged, 2 nothing readable.
 #include "cli.h"
-#include "recording_scan.h"
-#include "replay_out.h"
+#include "replay_report.h"
 
 #include <bb/err.h>
-#include <bb/eval/fusion_eval.h>
-#include <bb/eval/fusion_report.h>
+#include <bb/log/recording_scan.h>
+#include <bb/output/replay_out.h>
 #include <bb/ingest/recording_router.h>
 #include <bb/log/channels.h>
 #include <bb/pipeline/replay.h>
@@ -63,10 +62,10 @@ void pace(uint64_t t_ns, uint64_t t0_log_ns, uint64_t t0_wall_ns, double rate)
 
 // Per configured input: what the one input layer made of its bytes.
 void printInputSummary(const mcap::Reader &reader, const ingest::RecordingRouter &router,
-		       const ingest::InputLayer &in, RecordingScan &scan, const Config &cfg)
+		       const ingest::InputLayer &in, mcap::RecordingScan &scan, const Config &cfg)
 {
 	// The channels that carried each port (normally one).
-	std::map<std::pair<int, size_t>, ChannelTally> by_port;
+	std::map<std::pair<int, size_t>, mcap::ChannelTally> by_port;
 	std::map<std::pair<int, size_t>, std::string> topic;
 	for (const auto &[id, ch] : reader.channels()) {
 		ingest::RawInput proto;
@@ -74,14 +73,14 @@ void printInputSummary(const mcap::Reader &reader, const ingest::RecordingRouter
 		    (proto.kind != ingest::InputKind::kSerial && proto.kind != ingest::InputKind::kUdp))
 			continue;
 		const auto key = std::make_pair((int)proto.kind, (size_t)proto.port);
-		const ChannelTally &t = scan.per_channel[id];
+		const mcap::ChannelTally &t = scan.per_channel[id];
 		by_port[key].messages += t.messages;
 		by_port[key].bytes += t.bytes;
 		topic[key] += (topic[key].empty() ? "" : ", ") + ch.topic;
 	}
 	auto port = [&](bool serial, size_t i, const ingest::NmeaSampler &d) {
 		const auto key = std::make_pair((int)(serial ? ingest::InputKind::kSerial : ingest::InputKind::kUdp), i);
-		const ChannelTally &ct = by_port[key];
+		const mcap::ChannelTally &ct = by_port[key];
 		const bb_nmea_counters &c = d.counters();
 		std::printf("%s %s (%s): %llu bytes in %llu %s, %llu sentences framed, %llu decoded, %llu fixes, "
 			    "%llu headings\n",
@@ -138,7 +137,7 @@ int cmdReplay(int argc, char **argv)
 	};
 	double rate = 0.0; // 0: as fast as possible
 	std::string report_dir, pose_log_path;
-	ReplayOutOptions out_opts;
+	output::ReplayOutOptions out_opts;
 	double settle_s = 60.0;
 	int c;
 	optind = 1;
@@ -196,9 +195,14 @@ int cmdReplay(int argc, char **argv)
 	}
 	if (optind + 1 != argc)
 		return usage(kUsage, false);
+	if (!report_dir.empty() && !replayReportBuilt()) {
+		std::fprintf(stderr, "bridgebox replay: --report is not in this build: the box binary is linked "
+				     "without the evaluation (bb_eval); run `bridgebox replay --report` instead\n");
+		return kExitBadInput;
+	}
 	const std::string path = argv[optind];
 	mcap::Reader reader;
-	int ret = openRecording(reader, path, "replay");
+	int ret = mcap::openRecording(reader, path, "replay");
 	if (ret < 0)
 		return kExitBadInput;
 
@@ -216,7 +220,7 @@ int cmdReplay(int argc, char **argv)
 		cfg = ingest::configFromChannels(reader.channels());
 
 	std::unique_ptr<pipeline::FrameRenderer> renderer;
-	if (!out_opts.dir.empty() && prepareReplayOut(cfg, out_opts, &renderer, std::cerr) < 0)
+	if (!out_opts.dir.empty() && output::prepareReplayOut(cfg, out_opts, &renderer, std::cerr) < 0)
 		return kExitFailure;
 	pipeline::Pipeline p(cfg, std::move(renderer));
 	if (out_opts.palette >= 0)
@@ -239,24 +243,19 @@ int cmdReplay(int argc, char **argv)
 		}
 		p.setPoseLog(&pose_log);
 	}
-	std::unique_ptr<eval::TruthEvaluator> truth;
-	if (!report_dir.empty()) {
-		std::string scenario_yaml;
-		for (const auto &[name, kv] : reader.metadata())
-			if (name == rec::kScenarioMetadata && kv.count("yaml"))
-				scenario_yaml = kv.at("yaml");
-		truth = std::make_unique<eval::TruthEvaluator>(cfg, scenario_yaml);
-	}
+	std::unique_ptr<ReplayReport> truth;
+	if (!report_dir.empty())
+		truth = makeReplayReport(cfg, reader);
 
 	ingest::RecordingRouter router(cfg);
-	RecordingScan scan;
-	ReplayTiming timing;
+	mcap::RecordingScan scan;
+	output::ReplayTiming timing;
 	uint64_t t0_log = 0, t_frame0 = 0;
 	bool first = true;
 	const uint64_t t0_wall = bb_time_monotonic_ns();
 	pipeline::ReplayHooks hooks;
 	hooks.before = [&](const mcap::Message &m) {
-		tallyMessage(&scan, m);
+		mcap::tallyMessage(&scan, m);
 		if (first) {
 			t0_log = m.log_time_ns;
 			first = false;
@@ -264,7 +263,7 @@ int cmdReplay(int argc, char **argv)
 		if (rate > 0.0 && m.log_time_ns > t0_log)
 			pace(m.log_time_ns, t0_log, t0_wall, rate);
 		if (truth)
-			truth->onMessage(m, reader, p.fusion());
+			truth->onMessage(m, reader, p);
 		t_frame0 = bb_time_monotonic_ns();
 	};
 	hooks.after = [&](const mcap::Message &m, const ingest::RawInput *in) {
@@ -285,9 +284,9 @@ int cmdReplay(int argc, char **argv)
 	const uint64_t wall_ns = bb_time_monotonic_ns() - t0_wall;
 	timing.wall_s = (double)wall_ns * 1e-9;
 
-	std::printf("replay: %s (%s)\n", path.c_str(), recordingState(reader));
+	std::printf("replay: %s (%s)\n", path.c_str(), mcap::recordingState(reader));
 	std::printf("messages: %llu over %s s of log time\n", (unsigned long long)scan.messages,
-		    formatSeconds(scan.last_log_time_ns - scan.first_log_time_ns).c_str());
+		    mcap::formatSeconds(scan.last_log_time_ns - scan.first_log_time_ns).c_str());
 	std::printf("configuration: %s\n", cfg_ret == 0 ? "as recorded (bb.config)"
 						       : "none recorded: defaults, a port for each channel's input");
 	printInputSummary(reader, router, p.inputs(), scan, cfg);
@@ -300,36 +299,24 @@ int cmdReplay(int argc, char **argv)
 		    (unsigned long long)st.heading.rejected, fusion::modeName(st.mode),
 		    fusion::reasonsText(st.reasons).c_str());
 	std::printf("targets: %llu AIS reports\n", (unsigned long long)p.stats().ais_reports);
-	printDamage(stdout, reader);
+	mcap::printDamage(stdout, reader);
 
-	int rc = recordingExitCode(reader, scan.messages, ret);
+	int rc = mcap::recordingExitCode(reader, scan.messages, ret);
 	if (ret < 0 && ret != -EBADMSG)
 		std::fprintf(stderr, "bridgebox replay: %s: %s\n", path.c_str(), bb_strerror(ret));
 	if (sink) {
 		sink->close();
 		if (!sink->error().empty())
 			std::fprintf(stderr, "bridgebox replay: %s\n", sink->error().c_str());
-		if (writeReplayOutSummary(path, out_opts, cfg, p, *sink, timing) < 0) {
+		if (output::writeReplayOutSummary(path, out_opts, cfg, p, *sink, timing) < 0) {
 			std::fprintf(stderr, "bridgebox replay: %s/summary.txt: cannot write\n", out_opts.dir.c_str());
 			rc = std::max(rc, kExitFailure);
 		}
 		std::printf("out: %s/overlay.mp4 (%lld frames), %s/summary.txt\n", out_opts.dir.c_str(),
 			    (long long)sink->frames(), out_opts.dir.c_str());
 	}
-	if (truth) {
-		eval::FusionReplayResult &fr = truth->result();
-		fr.has_truth = truth->hasTruth();
-		fr.status = st;
-		fr.imu_samples = p.stats().imu_samples;
-		fr.gnss_fixes = p.stats().gnss_fixes;
-		fr.headings = p.stats().headings;
-		if (!fr.has_truth) {
-			std::fprintf(stderr, "bridgebox replay: %s has no ground truth: no error report\n", path.c_str());
-		} else if ((ret = eval::writeFusionReport(report_dir, fr, settle_s, std::cerr)) < 0) {
-			std::fprintf(stderr, "bridgebox replay: %s: %s\n", report_dir.c_str(), bb_strerror(ret));
-			rc = std::max(rc, kExitFailure);
-		}
-	}
+	if (truth)
+		rc = std::max(rc, truth->finish(path, report_dir, settle_s, p));
 	const double log_s = (double)(scan.last_log_time_ns - scan.first_log_time_ns) / 1e9;
 	std::fprintf(stderr, "replayed %.3f s of log time in %.3f s of wall time (%.0fx)\n", log_s,
 		     timing.wall_s, timing.wall_s > 0 ? log_s / timing.wall_s : 0.0);

@@ -1,19 +1,19 @@
 // SPDX-License-Identifier: MIT
-// bridgebox run --config FILE: the box. Input threads (run_inputs.h) feed the
+// bridgebox run --config FILE: the box. Input threads (bb/live/input_threads.h) feed the
 // pipeline (service/pipeline) in arrival order; each camera frame is drawn
 // with its overlay on the configured display (KMS on HDMI, or offscreen).
 // SIGINT/SIGTERM stop cleanly; SIGHUP reloads the configuration, and a bad
 // new one is rejected with check-config's messages while the old one stays
 // in force. A status line goes to stderr every 5 s (the journal on the box).
 #include "cli.h"
-#include "gl_frame_renderer.h"
 #include "load_config.h"
-#include "run_inputs.h"
-#include "run_recorder.h"
 
 #include <bb/capture/frame_codec.h>
 #include <bb/config/config.h>
 #include <bb/err.h>
+#include <bb/live/input_threads.h>
+#include <bb/live/run_recording.h>
+#include <bb/output/gl_frame_renderer.h>
 #include <bb/output/video_still_sink.h>
 #include <bb/pipeline/pipeline.h>
 #include <bb/time.h>
@@ -71,9 +71,9 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 		return -EINVAL;
 	}
 	const int w = cfg->installation.camera.image_size_px[0], h = cfg->installation.camera.image_size_px[1];
-	std::unique_ptr<GlFrameRenderer> renderer;
+	std::unique_ptr<output::GlFrameRenderer> renderer;
 	if (kind != render::DisplayKind::kNone) {
-		renderer = std::make_unique<GlFrameRenderer>();
+		renderer = std::make_unique<output::GlFrameRenderer>();
 		std::string why;
 		const int ret = renderer->init(w, h, &why, kind, cfg->outputs.display.connector);
 		std::fprintf(stderr, "run: display %s%s%s\n", ret < 0 ? "unavailable" : renderer->describe().c_str(),
@@ -98,9 +98,12 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 		pose_log.open(o.pose_log);
 		p.setPoseLog(&pose_log);
 	}
-	RunRecorder recording;
-	recording.open(*cfg, o.config_path, std::cerr);
-	RunInputs inputs(*cfg, o.config_path, std::cerr);
+	live::RunRecording recording;
+	recording.open(*cfg, o.config_path, versionString(), std::cerr);
+	live::SourceOptions so;
+	so.config_path = o.config_path;
+	so.lifecycle.log_prefix = "run: ";
+	live::InputThreads inputs(*cfg, so, std::cerr);
 	inputs.start();
 	int palette = (int)cfg->overlays.palette;
 
@@ -110,7 +113,7 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 	uint64_t frames = 0;
 	double latency_ms_max = 0, latency_ms_sum = 0;
 	int result = 0;
-	CameraFrameCopy frame;
+	live::CameraFrameCopy frame;
 	// Signals are handled from here on; scripts wait for this line.
 	std::fprintf(stderr, "run: running\n");
 	while (true) {
@@ -137,7 +140,7 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 			break;
 		// Recorded before it is fed: what the pipeline saw is what a
 		// replay of the recording will feed it, in the same order.
-		for (InputItem &it : inputs.take(10)) {
+		for (live::InputItem &it : inputs.take(10)) {
 			recording.item(it);
 			p.input(it.raw());
 		}
@@ -170,7 +173,7 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 			std::fprintf(stderr, "run: frame: %s\n", bb_strerror(ret));
 		recording.tick(bb_time_monotonic_ns());
 		if (bb_time_monotonic_ns() >= next_status) {
-			const InputCounters c = inputs.counters();
+			const live::InputCounters c = inputs.counters();
 			std::fprintf(stderr, "run: %s | capture to present: mean %.0f ms, max %.0f ms | camera %llu frames, "
 					     "%llu dropped | input waits %llu\n",
 				     p.statusLine().c_str(), frames ? latency_ms_sum / frames : 0.0, latency_ms_max,
@@ -180,7 +183,7 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 		}
 	}
 	inputs.stop();
-	for (InputItem &it : inputs.take(0)) // what the threads queued as they stopped
+	for (live::InputItem &it : inputs.take(0)) // what the threads queued as they stopped
 		recording.item(it);
 	if (video)
 		video->close();
@@ -190,7 +193,7 @@ int runOnce(Config *cfg, const RunOptions &o, uint64_t t_end_ns)
 		std::fprintf(stderr, "run: recording %s: %llu messages%s\n", recording.path().c_str(), (unsigned long long)n,
 			     rc < 0 ? " (close failed)" : "");
 	}
-	const InputCounters c = inputs.counters();
+	const live::InputCounters c = inputs.counters();
 	std::printf("run: %s\n", p.statusLine().c_str());
 	std::printf("run: %llu pictures, capture to present mean %.1f ms, max %.1f ms; camera frames %llu, dropped %llu\n",
 		    (unsigned long long)frames, frames ? latency_ms_sum / frames : 0.0, latency_ms_max,

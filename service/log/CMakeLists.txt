@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Recording container: MCAP writer and power-loss tolerant reader
 # (docs/RECORDING.md). zlib for CRC32, zstd and LZ4 frames for chunks.
-add_library(bb_log STATIC codec.cpp mcap_reader.cpp mcap_writer.cpp)
+add_library(bb_log STATIC codec.cpp mcap_reader.cpp mcap_writer.cpp recording_scan.cpp)
 target_include_directories(bb_log PUBLIC include)
 target_link_libraries(bb_log
   PUBLIC bb_common

@@ -2,7 +2,8 @@
 // The recorder against real pseudo-terminals: bytes arrive unchanged with
 // ordered receive stamps, a vanished device is reopened, a device missing at
 // start is waited for, and a file source is paced at its baud rate.
-#include "recorder.h"
+#include <bb/live/config_sources.h>
+#include <bb/live/recorder.h>
 
 #include <bb/log/channels.h>
 #include <bb/log/mcap_reader.h>
@@ -78,10 +79,10 @@ Read readBack(const std::string &path)
 // A recorder running in a thread until finish(). Tests wait for what it
 // has done (RecordProgress), never for a fixed time.
 struct RecorderRun {
-	bb::app::RecordOptions opts;
-	bb::app::RecordProgress progress;
+	bb::live::RecordOptions opts;
+	bb::live::RecordProgress progress;
 	std::atomic<bool> stop{false};
-	bb::app::RecordResult result;
+	bb::live::RecordResult result;
 	std::ostringstream log;
 	int rc = -1;
 	std::thread thread;
@@ -91,7 +92,7 @@ struct RecorderRun {
 		opts.out_path = out;
 		opts.reopen_interval_ns = 50 * BB_NS_PER_MS;
 		opts.progress = &progress;
-		thread = std::thread([this, cfg] { rc = bb::app::runRecorder(cfg, opts, &stop, &result, log); });
+		thread = std::thread([this, cfg] { rc = bb::live::runRecorder(cfg, opts, &stop, &result, log); });
 	}
 	// Wait (up to 10 s, a loaded CI machine) until done() holds, then one
 	// more full pass so whatever the pass saw is also written.
@@ -124,10 +125,10 @@ std::string tmpPath(const char *name)
 
 TEST(Recorder, ResolvesFileSourcesAgainstTheConfigFolder)
 {
-	EXPECT_EQ(bb::app::resolveDevicePath("data/x.log", "/etc/bb/cfg.yaml"), "/etc/bb/data/x.log");
-	EXPECT_EQ(bb::app::resolveDevicePath("/dev/ttyAMA0", "/etc/bb/cfg.yaml"), "/dev/ttyAMA0");
-	EXPECT_EQ(bb::app::resolveDevicePath("x.log", "cfg.yaml"), "x.log");
-	EXPECT_EQ(bb::app::resolveDevicePath("x.log", ""), "x.log");
+	EXPECT_EQ(bb::live::resolveDevicePath("data/x.log", "/etc/bb/cfg.yaml"), "/etc/bb/data/x.log");
+	EXPECT_EQ(bb::live::resolveDevicePath("/dev/ttyAMA0", "/etc/bb/cfg.yaml"), "/dev/ttyAMA0");
+	EXPECT_EQ(bb::live::resolveDevicePath("x.log", "cfg.yaml"), "x.log");
+	EXPECT_EQ(bb::live::resolveDevicePath("x.log", ""), "x.log");
 }
 
 TEST(Recorder, RecordsAPtyAndReopensItWhenItComesBack)
@@ -214,13 +215,13 @@ TEST(Recorder, PacesAFileSourceAtItsBaudRate)
 	ASSERT_TRUE(f);
 	fwrite(data.data(), 1, data.size(), f);
 	fclose(f);
-	bb::app::RecordOptions opts;
+	bb::live::RecordOptions opts;
 	opts.out_path = out;
-	bb::app::RecordResult result;
+	bb::live::RecordResult result;
 	std::ostringstream log;
 	const uint64_t t0 = bb_time_monotonic_ns();
 	// WHEN it is recorded to its end
-	ASSERT_EQ(bb::app::runRecorder(configWithPort(src, 9600), opts, nullptr, &result, log), 0);
+	ASSERT_EQ(bb::live::runRecorder(configWithPort(src, 9600), opts, nullptr, &result, log), 0);
 	const double wall_s = (double)(bb_time_monotonic_ns() - t0) / 1e9;
 	// THEN it took the line time, not less, and the stamps span it.
 	const Read r = readBack(out);

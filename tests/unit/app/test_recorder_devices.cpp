@@ -3,7 +3,7 @@
 // of the ICM-42688-P behind the bus interface (tests/unit/imu), running on
 // the real clock; the camera is a replayed recording through the same
 // FrameSource interface a V4L2 or libcamera camera has.
-#include "recorder.h"
+#include <bb/live/recorder.h>
 
 #include "icm42688_model.h"
 
@@ -75,16 +75,16 @@ TEST(RecorderImu, RecordsRawFifoBurstsThatReplayToSamples)
 	bb::Config cfg;
 	cfg.sensors.imu.enabled = true;
 	cfg.sensors.imu.odr_hz = 200;
-	bb::app::RecordOptions o;
+	bb::live::RecordOptions o;
 	o.out_path = tmp("imu.mcap");
 	o.duration_s = 3.0;
 	o.open_imu_bus = [&](const std::string &path, bb_i2c_bus *bus) {
 		EXPECT_EQ(path, "/dev/i2c-1");
 		return model.open(bus);
 	};
-	bb::app::RecordResult r;
+	bb::live::RecordResult r;
 	std::ostringstream log;
-	ASSERT_EQ(bb::app::runRecorder(cfg, o, nullptr, &r, log), 0) << log.str();
+	ASSERT_EQ(bb::live::runRecorder(cfg, o, nullptr, &r, log), 0) << log.str();
 	std::printf("imu: %llu samples in %llu bursts, state %s\n", (unsigned long long)r.imu.samples,
 		    (unsigned long long)r.imu.bursts, r.imu.state.c_str());
 	EXPECT_TRUE(r.imu.configured);
@@ -140,7 +140,7 @@ TEST(RecorderImu, MissingBusIsRetriedAndReportedNotFatal)
 {
 	bb::Config cfg;
 	cfg.sensors.imu.enabled = true;
-	bb::app::RecordOptions o;
+	bb::live::RecordOptions o;
 	o.out_path = tmp("nobus.mcap");
 	o.duration_s = 0.3;
 	o.reopen_interval_ns = 100000000;
@@ -149,9 +149,9 @@ TEST(RecorderImu, MissingBusIsRetriedAndReportedNotFatal)
 		tries++;
 		return -ENOENT;
 	};
-	bb::app::RecordResult r;
+	bb::live::RecordResult r;
 	std::ostringstream log;
-	ASSERT_EQ(bb::app::runRecorder(cfg, o, nullptr, &r, log), 0);
+	ASSERT_EQ(bb::live::runRecorder(cfg, o, nullptr, &r, log), 0);
 	EXPECT_GE(tries, 2);
 	EXPECT_EQ(r.imu.state, "NOT OPEN");
 	EXPECT_NE(log.str().find("imu: cannot open /dev/i2c-1"), std::string::npos) << log.str();
@@ -186,15 +186,15 @@ TEST(RecorderCamera, RecordsFramesWithTheirCaptureTimes)
 	}
 	bb::Config cfg;
 	cfg.sensors.camera.backend = bb::CameraBackend::kV4l2;
-	bb::app::RecordOptions o;
+	bb::live::RecordOptions o;
 	o.out_path = dst;
 	o.duration_s = 0.3;
 	o.open_camera = [&](const bb::CameraSensorConfig &, std::string *) {
 		return std::make_unique<bb::capture::ReplayFrameSource>(src);
 	};
-	bb::app::RecordResult r;
+	bb::live::RecordResult r;
 	std::ostringstream log;
-	ASSERT_EQ(bb::app::runRecorder(cfg, o, nullptr, &r, log), 0) << log.str();
+	ASSERT_EQ(bb::live::runRecorder(cfg, o, nullptr, &r, log), 0) << log.str();
 	EXPECT_EQ(r.camera.frames, 3u);
 	bb::mcap::Reader reader;
 	ASSERT_EQ(reader.open(dst), 0);

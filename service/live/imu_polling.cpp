@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
-#include "imu_polling.h"
+#include <bb/live/imu_polling.h>
 
 #include <bb/time.h>
 
 #include <algorithm>
 
-namespace bb::app {
+namespace bb::live {
 
 bb_imu_params imuParamsFromConfig(const ImuConfig &c)
 {
@@ -25,4 +25,4 @@ uint64_t ImuPollSchedule::next(const bb_imu *imu, uint64_t now_ns)
 	return std::max<uint64_t>(bb_imu_next_poll_ns(imu), now_ns + 10 * BB_NS_PER_MS + late);
 }
 
-} // namespace bb::app
+} // namespace bb::live

@@ -1,18 +1,16 @@
 // SPDX-License-Identifier: MIT
-#include "recording_setup.h"
-
-#include "cli.h"
+#include <bb/live/recording_setup.h>
 
 #include <bb/config/config.h>
 #include <bb/log/channels.h>
 #include <bb/time.h>
 
-namespace bb::app {
+namespace bb::live {
 
-mcap::WriterOptions recordingWriterOptions(const Config &cfg)
+mcap::WriterOptions recordingWriterOptions(const Config &cfg, const std::string &version)
 {
 	mcap::WriterOptions o;
-	o.library = versionString();
+	o.library = version;
 	switch (cfg.outputs.recording.compression) {
 	case Compression::kLz4:
 		o.compression = mcap::Compression::Lz4;
@@ -29,11 +27,12 @@ mcap::WriterOptions recordingWriterOptions(const Config &cfg)
 	return o;
 }
 
-void addRecordingMetadata(mcap::Writer &w, const Config &cfg, const std::string &config_path)
+void addRecordingMetadata(mcap::Writer &w, const Config &cfg, const std::string &config_path,
+			  const std::string &version)
 {
 	bb_clock_pair clocks;
 	bb_time_clock_pair(&clocks);
-	w.addMetadata(rec::kSessionMetadata, {{"bridgebox_version", versionString()},
+	w.addMetadata(rec::kSessionMetadata, {{"bridgebox_version", version},
 					      {"clock_mono_ns", std::to_string(clocks.t_mono_ns)},
 					      {"clock_utc_ns", std::to_string(clocks.t_utc_ns)},
 					      {"clock_uncertainty_ns", std::to_string(clocks.uncertainty_ns)}});
@@ -86,4 +85,4 @@ int addCameraChannel(mcap::Writer &w, const CameraSensorConfig &c)
 			     {"jpeg_quality", std::to_string(c.record_jpeg_quality)}});
 }
 
-} // namespace bb::app
+} // namespace bb::live

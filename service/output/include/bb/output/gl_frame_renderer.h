@@ -12,7 +12,7 @@
 #include <memory>
 #include <string>
 
-namespace bb::app {
+namespace bb::output {
 
 class GlFrameRenderer : public pipeline::FrameRenderer
 {
@@ -33,4 +33,4 @@ private:
 	int w_ = 0, h_ = 0;
 };
 
-} // namespace bb::app
+} // namespace bb::output

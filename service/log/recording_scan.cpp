@@ -1,17 +1,17 @@
 // SPDX-License-Identifier: MIT
-#include "recording_scan.h"
+#include <bb/log/recording_scan.h>
 
 #include <bb/err.h>
 
 #include <cerrno>
 #include <cstdio>
 
-namespace bb::app {
+namespace bb::mcap {
 
-int scanRecording(mcap::Reader &reader, RecordingScan *scan,
-		  const std::function<void(const mcap::Message &)> &each)
+int scanRecording(Reader &reader, RecordingScan *scan,
+		  const std::function<void(const Message &)> &each)
 {
-	mcap::Message m;
+	Message m;
 	int ret;
 
 	while ((ret = reader.next(&m)) > 0) {
@@ -22,7 +22,7 @@ int scanRecording(mcap::Reader &reader, RecordingScan *scan,
 	return ret;
 }
 
-void tallyMessage(RecordingScan *scan, const mcap::Message &m)
+void tallyMessage(RecordingScan *scan, const Message &m)
 {
 	{
 		ChannelTally &t = scan->per_channel[m.channel_id];
@@ -43,21 +43,21 @@ void tallyMessage(RecordingScan *scan, const mcap::Message &m)
 	}
 }
 
-const char *recordingState(const mcap::Reader &reader)
+const char *recordingState(const Reader &reader)
 {
 	if (!reader.damaged())
 		return "complete";
-	const mcap::ReaderStats &s = reader.stats();
+	const ReaderStats &s = reader.stats();
 	const bool only_cut = !s.crc_errors && !s.chunk_decode_errors && !s.bytes_skipped && !s.resyncs &&
 			      reader.truncated();
 	return only_cut ? "TRUNCATED" : "DAMAGED";
 }
 
-void printDamage(FILE *out, const mcap::Reader &reader)
+void printDamage(FILE *out, const Reader &reader)
 {
 	if (!reader.damaged())
 		return;
-	const mcap::ReaderStats &s = reader.stats();
+	const ReaderStats &s = reader.stats();
 	bool unknown = false;
 	for (const mcap::Damage &d : reader.damage())
 		unknown = unknown || (d.bytes > 0 && d.messages_lost < 0);
@@ -74,14 +74,14 @@ void printDamage(FILE *out, const mcap::Reader &reader)
 		std::fprintf(out, "damage: %s\n", mcap::describeDamage(d).c_str());
 }
 
-int recordingExitCode(const mcap::Reader &reader, uint64_t messages, int read_ret)
+int recordingExitCode(const Reader &reader, uint64_t messages, int read_ret)
 {
 	if (messages == 0 && (reader.damaged() || read_ret < 0))
 		return 2;
 	return reader.damaged() || read_ret < 0 ? 1 : 0;
 }
 
-int openRecording(mcap::Reader &reader, const std::string &path, const char *cmd)
+int openRecording(Reader &reader, const std::string &path, const char *cmd)
 {
 	const int ret = reader.open(path);
 	if (ret < 0)
@@ -98,4 +98,4 @@ std::string formatSeconds(uint64_t ns)
 	return buf;
 }
 
-} // namespace bb::app
+} // namespace bb::mcap

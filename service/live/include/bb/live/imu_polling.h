@@ -10,7 +10,7 @@
 
 #include <cstdint>
 
-namespace bb::app {
+namespace bb::live {
 
 bb_imu_params imuParamsFromConfig(const ImuConfig &c);
 
@@ -25,4 +25,4 @@ private:
 	uint64_t state_;
 };
 
-} // namespace bb::app
+} // namespace bb::live

@@ -6,7 +6,7 @@
 // a second; a clean stop closes the file with its index.
 #pragma once
 
-#include "run_inputs.h"
+#include <bb/live/input_threads.h>
 
 #include <bb/capture/frame_codec.h>
 #include <bb/log/mcap_writer.h>
@@ -15,14 +15,15 @@
 #include <ostream>
 #include <string>
 
-namespace bb::app {
+namespace bb::live {
 
-class RunRecorder
+class RunRecording
 {
 public:
 	// Nothing happens unless cfg.outputs.recording.enabled. Returns 0 or
 	// -errno (the file cannot be created: run goes on without recording).
-	int open(const Config &cfg, const std::string &config_path, std::ostream &log);
+	// `version` is the program's, for the file's header.
+	int open(const Config &cfg, const std::string &config_path, const std::string &version, std::ostream &log);
 	void item(const InputItem &it);
 	// True when the frame was recorded (false: not recording frames).
 	bool frame(const CameraFrameCopy &f);
@@ -49,4 +50,4 @@ private:
 	std::ostream *log_ = nullptr;
 };
 
-} // namespace bb::app
+} // namespace bb::live

@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: MIT
-// The recorder: reads every configured input (serial ports, UDP, the IMU's
-// FIFO, the camera) and writes what it read, raw and timestamped, to an MCAP
-// file. `bridgebox record` runs it; tests run it in a thread against
-// pseudo-terminals, the register model of the IMU and the fake V4L2 device.
+// The recorder: reads every configured live source (serial ports, UDP, the
+// IMU's FIFO, the camera) through one SourcePoller and writes what it read,
+// raw and timestamped, to an MCAP file. `bridgebox record` runs it; tests
+// run it in a thread against pseudo-terminals, the register model of the
+// IMU and the fake V4L2 device.
 #pragma once
 
 #include <bb/capture/frame_source.h>
 #include <bb/config/config_types.h>
 #include <bb/i2c_bus.h>
+#include <bb/live/backends.h>
 
 #include <atomic>
 #include <cstdint>
@@ -17,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace bb::app {
+namespace bb::live {
 
 // What the recorder has done so far, for a test (or a status page) watching
 // it from another thread: tests wait for these instead of sleeping.
@@ -35,8 +37,9 @@ struct RecordOptions {
 	double duration_s = 0.0;      // 0: until stopped (or until every file source ended)
 	uint64_t reopen_interval_ns = 1000000000; // retry a vanished device this often
 	// How the IMU's bus and the camera are opened; tests put models here.
-	std::function<int(const std::string &path, bb_i2c_bus *bus)> open_imu_bus;
-	std::function<std::unique_ptr<capture::FrameSource>(const CameraSensorConfig &, std::string *why)> open_camera;
+	OpenImuBus open_imu_bus;
+	OpenCamera open_camera;
+	std::string version = "bridgebox"; // the program's, for the file's header
 	RecordProgress *progress = nullptr; // updated once a pass when set
 };
 
@@ -77,8 +80,4 @@ struct RecordResult {
 int runRecorder(const Config &cfg, const RecordOptions &opts, const std::atomic<bool> *stop,
 		RecordResult *result, std::ostream &log);
 
-// A file source's path relative to the configuration file's folder; absolute
-// paths and /dev paths are kept as they are.
-std::string resolveDevicePath(const std::string &device, const std::string &config_path);
-
-} // namespace bb::app
+} // namespace bb::live

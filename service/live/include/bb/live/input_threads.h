@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: MIT
-// The input threads of `bridgebox run`: one per serial port, UDP socket,
-// the IMU and the camera. Sensor data goes into one bounded queue in
-// arrival order; producers wait when it is full, so no IMU or NMEA byte is
-// ever dropped (a waiting producer is counted). Camera frames go into a
-// one-frame mailbox: a frame the pipeline has not taken when the next one
-// arrives is dropped and counted (overload sheds frames, never sensor data).
+// The input threads of `bridgebox run`: one per live source (serial port,
+// UDP socket, IMU, camera), each a SourcePoller over its one source, so a
+// slow source cannot delay another. Sensor data goes into one bounded
+// queue in arrival order; producers wait when it is full, so no IMU or NMEA
+// byte is ever dropped (a waiting producer is counted). Camera frames go
+// into a one-frame mailbox: a frame the pipeline has not taken when the
+// next one arrives is dropped and counted (overload sheds frames, never
+// sensor data).
 #pragma once
 
 #include <bb/capture/frame_source.h>
 #include <bb/config/config_types.h>
 #include <bb/ingest/raw_input.h>
+#include <bb/live/config_sources.h>
 
 #include <atomic>
 #include <condition_variable>
@@ -22,7 +25,7 @@
 #include <thread>
 #include <vector>
 
-namespace bb::app {
+namespace bb::live {
 
 // A raw input as an input thread read it; the bytes are owned here until
 // the main thread has fed and recorded them.
@@ -53,11 +56,13 @@ struct InputCounters {
 	uint64_t items = 0, producer_waits = 0, frames = 0, frames_dropped = 0;
 };
 
-class RunInputs
+class InputThreads
 {
 public:
-	RunInputs(const Config &cfg, const std::string &config_path, std::ostream &log);
-	~RunInputs(); // stops and joins
+	// The sources of cfg, opened and retried by the shared lifecycle
+	// (log lines start "run: ").
+	InputThreads(const Config &cfg, const SourceOptions &o, std::ostream &log);
+	~InputThreads(); // stops and joins
 	void start();
 	void stop();
 	// Everything queued, waiting up to timeout_ms for the first item.
@@ -69,13 +74,10 @@ public:
 
 private:
 	void push(InputItem &&item);
-	void serialThread(size_t port);
-	void udpThread(size_t port);
-	void imuThread();
-	void cameraThread();
+	void putFrame(const capture::Frame &f);
+	void sourceThread(LiveSource *s);
 
-	Config cfg_;
-	std::string config_path_;
+	std::vector<std::unique_ptr<LiveSource>> sources_;
 	std::ostream &log_;
 	std::mutex log_mutex_;
 	std::atomic<bool> stop_{false};
@@ -90,4 +92,4 @@ private:
 	static constexpr size_t kCapacity = 20000;
 };
 
-} // namespace bb::app
+} // namespace bb::live

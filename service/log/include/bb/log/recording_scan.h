@@ -11,7 +11,7 @@
 #include <map>
 #include <string>
 
-namespace bb::app {
+namespace bb::mcap {
 
 struct ChannelTally {
 	uint64_t messages = 0;
@@ -29,25 +29,25 @@ struct RecordingScan {
 };
 
 // Open a recording; on failure print "bridgebox CMD: PATH: reason" to stderr.
-int openRecording(mcap::Reader &reader, const std::string &path, const char *cmd);
+int openRecording(Reader &reader, const std::string &path, const char *cmd);
 
 // Read every message of an open reader in file order, tally it and hand it to
 // `each` (if set). Returns 0, or the reader's negative errno.
-int scanRecording(mcap::Reader &reader, RecordingScan *scan,
-		  const std::function<void(const mcap::Message &)> &each = {});
+int scanRecording(Reader &reader, RecordingScan *scan,
+		  const std::function<void(const Message &)> &each = {});
 // Tally one message.
-void tallyMessage(RecordingScan *scan, const mcap::Message &m);
+void tallyMessage(RecordingScan *scan, const Message &m);
 
 // What the reader lost, one line each ("damage: ..."), to `out`; nothing
 // for a clean file. Every command that reads a recording prints it.
-void printDamage(FILE *out, const mcap::Reader &reader);
+void printDamage(FILE *out, const Reader &reader);
 // "complete", "TRUNCATED" or "DAMAGED".
-const char *recordingState(const mcap::Reader &reader);
+const char *recordingState(const Reader &reader);
 // The exit code of a command that read a recording (docs/RECORDING.md):
 // 0 clean, 1 it read a damaged (cut, corrupt) file, 2 nothing was readable.
-int recordingExitCode(const mcap::Reader &reader, uint64_t messages, int read_ret);
+int recordingExitCode(const Reader &reader, uint64_t messages, int read_ret);
 
 // "12.345" seconds with millisecond precision.
 std::string formatSeconds(uint64_t ns);
 
-} // namespace bb::app
+} // namespace bb::mcap

@@ -1,16 +1,15 @@
 // SPDX-License-Identifier: MIT
-#include "replay_out.h"
-
-#include "gl_frame_renderer.h"
+#include <bb/output/replay_out.h>
 
 #include <bb/err.h>
+#include <bb/output/gl_frame_renderer.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <fstream>
 #include <sys/stat.h>
 
-namespace bb::app {
+namespace bb::output {
 
 int prepareReplayOut(const Config &cfg, const ReplayOutOptions &o, std::unique_ptr<pipeline::FrameRenderer> *renderer,
 		     std::ostream &log)
@@ -33,7 +32,7 @@ int prepareReplayOut(const Config &cfg, const ReplayOutOptions &o, std::unique_p
 }
 
 int writeReplayOutSummary(const std::string &path, const ReplayOutOptions &o, const Config &cfg,
-			  const pipeline::Pipeline &p, const output::VideoStillSink &out, const ReplayTiming &t)
+			  const pipeline::Pipeline &p, const VideoStillSink &out, const ReplayTiming &t)
 {
 	const int w = cfg.installation.camera.image_size_px[0], h = cfg.installation.camera.image_size_px[1];
 	const double fps = o.fps > 0 ? o.fps : cfg.sensors.camera.fps_hz;
@@ -69,4 +68,4 @@ int writeReplayOutSummary(const std::string &path, const ReplayOutOptions &o, co
 	return sum ? 0 : -EIO;
 }
 
-} // namespace bb::app
+} // namespace bb::output

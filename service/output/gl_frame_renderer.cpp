@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
-#include "gl_frame_renderer.h"
+#include <bb/output/gl_frame_renderer.h>
 
 #include <bb/camera.h>
 
 #include <cerrno>
 
-namespace bb::app {
+namespace bb::output {
 
 int GlFrameRenderer::init(int width_px, int height_px, std::string *why, render::DisplayKind kind,
 			  const std::string &connector)
@@ -58,4 +58,4 @@ overlay::Vec2 GlFrameRenderer::measure(const std::string &utf8, float size_px, b
 	return {s.width_px, s.height_px};
 }
 
-} // namespace bb::app
+} // namespace bb::output

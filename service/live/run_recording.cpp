@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-#include "run_recorder.h"
+#include <bb/live/run_recording.h>
 
-#include "recording_setup.h"
+#include <bb/live/config_sources.h>
+#include <bb/live/recording_setup.h>
 
 #include <bb/err.h>
 #include <bb/ingest/recording_router.h>
@@ -11,9 +12,10 @@
 #include <ctime>
 #include <sys/stat.h>
 
-namespace bb::app {
+namespace bb::live {
 
-int RunRecorder::open(const Config &cfg, const std::string &config_path, std::ostream &log)
+int RunRecording::open(const Config &cfg, const std::string &config_path, const std::string &version,
+		       std::ostream &log)
 {
 	log_ = &log;
 	const RecordingOutput &r = cfg.outputs.recording;
@@ -26,12 +28,12 @@ int RunRecorder::open(const Config &cfg, const std::string &config_path, std::os
 	char name[64];
 	strftime(name, sizeof name, "/bridgebox-%Y%m%dT%H%M%SZ.mcap", &tm);
 	path_ = r.directory + name;
-	int ret = w_.open(path_, recordingWriterOptions(cfg));
+	int ret = w_.open(path_, recordingWriterOptions(cfg, version));
 	if (ret < 0) {
 		log << "run: recording: cannot create " << path_ << ": " << bb_strerror(ret) << "\n";
 		return ret;
 	}
-	addRecordingMetadata(w_, cfg, config_path);
+	addRecordingMetadata(w_, cfg, config_path, version);
 	for (const SerialPortConfig &c : cfg.sensors.serial)
 		serial_ch_.push_back(addSerialChannel(w_, c));
 	for (const UdpInputConfig &c : cfg.sensors.udp)
@@ -39,8 +41,7 @@ int RunRecorder::open(const Config &cfg, const std::string &config_path, std::os
 	if (cfg.sensors.imu.enabled)
 		imu_ch_ = addImuChannel(w_, cfg.sensors.imu);
 	const CameraSensorConfig &cam = cfg.sensors.camera;
-	if ((cam.backend == CameraBackend::kV4l2 || cam.backend == CameraBackend::kLibcamera) &&
-	    cam.record_format != FrameRecording::kOff) {
+	if (liveCamera(cam) && cam.record_format != FrameRecording::kOff) {
 		cam_ch_ = addCameraChannel(w_, cam);
 		capture::EncoderOptions eo;
 		eo.format = cam.record_format == FrameRecording::kRaw ? capture::RecordFormat::kRaw : capture::RecordFormat::kJpeg;
@@ -54,14 +55,14 @@ int RunRecorder::open(const Config &cfg, const std::string &config_path, std::os
 	return 0;
 }
 
-void RunRecorder::fail(int err)
+void RunRecording::fail(int err)
 {
 	*log_ << "run: recording: write failed: " << bb_strerror(err) << "; recording stopped\n";
 	w_.close();
 	open_ = false;
 }
 
-void RunRecorder::item(const InputItem &it)
+void RunRecording::item(const InputItem &it)
 {
 	if (!open_)
 		return;
@@ -81,7 +82,7 @@ void RunRecorder::item(const InputItem &it)
 		messages_++;
 }
 
-bool RunRecorder::frame(const CameraFrameCopy &f)
+bool RunRecording::frame(const CameraFrameCopy &f)
 {
 	if (!open_ || cam_ch_ <= 0 || !enc_ || enc_->encode(f.frame, &msg_) < 0)
 		return false;
@@ -94,7 +95,7 @@ bool RunRecorder::frame(const CameraFrameCopy &f)
 	return ret >= 0;
 }
 
-void RunRecorder::blankFrame(uint64_t t_ns)
+void RunRecording::blankFrame(uint64_t t_ns)
 {
 	if (!open_ || blank_ch_ <= 0)
 		return;
@@ -105,7 +106,7 @@ void RunRecorder::blankFrame(uint64_t t_ns)
 		messages_++;
 }
 
-void RunRecorder::tick(uint64_t now_ns)
+void RunRecording::tick(uint64_t now_ns)
 {
 	if (!open_ || now_ns < next_flush_ns_)
 		return;
@@ -115,7 +116,7 @@ void RunRecorder::tick(uint64_t now_ns)
 	next_flush_ns_ = now_ns + BB_NS_PER_S;
 }
 
-int RunRecorder::close()
+int RunRecording::close()
 {
 	if (!open_)
 		return 0;
@@ -123,4 +124,4 @@ int RunRecorder::close()
 	return w_.close();
 }
 
-} // namespace bb::app
+} // namespace bb::live

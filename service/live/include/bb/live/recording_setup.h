@@ -9,15 +9,18 @@
 
 #include <string>
 
-namespace bb::app {
+namespace bb::live {
 
-mcap::WriterOptions recordingWriterOptions(const Config &cfg);
+// `version` is the program's ("bridgebox 0.1.0 (abc123)"): the header's library
+// field and the session record name it.
+mcap::WriterOptions recordingWriterOptions(const Config &cfg, const std::string &version);
 // The bb.session and bb.config metadata records.
-void addRecordingMetadata(mcap::Writer &w, const Config &cfg, const std::string &config_path);
+void addRecordingMetadata(mcap::Writer &w, const Config &cfg, const std::string &config_path,
+			  const std::string &version);
 // Channel ids, or -errno.
 int addSerialChannel(mcap::Writer &w, const SerialPortConfig &c);
 int addUdpChannel(mcap::Writer &w, const UdpInputConfig &c);
 int addImuChannel(mcap::Writer &w, const ImuConfig &c);
 int addCameraChannel(mcap::Writer &w, const CameraSensorConfig &c);
 
-} // namespace bb::app
+} // namespace bb::live

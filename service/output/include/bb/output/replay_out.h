@@ -11,7 +11,7 @@
 #include <ostream>
 #include <string>
 
-namespace bb::app {
+namespace bb::output {
 
 struct ReplayOutOptions {
 	std::string dir;
@@ -32,6 +32,6 @@ struct ReplayTiming {
 
 // DIR/summary.txt. Returns 0 or -EIO.
 int writeReplayOutSummary(const std::string &path, const ReplayOutOptions &o, const Config &cfg,
-			  const pipeline::Pipeline &p, const output::VideoStillSink &out, const ReplayTiming &t);
+			  const pipeline::Pipeline &p, const VideoStillSink &out, const ReplayTiming &t);
 
-} // namespace bb::app
+} // namespace bb::output
