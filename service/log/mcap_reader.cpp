@@ -1063,10 +1063,16 @@ void Reader::skipDamaged(uint64_t at, uint64_t resume, uint8_t o, Damage d)
 	const bool no_messages = (declared_end && (defined(o) || o == op(Opcode::Header)) &&
 				  o != op(Opcode::Chunk) && o != op(Opcode::Message)) ||
 				 (resume != kNone && o != op(Opcode::Chunk) && singleRecord(at, resume, o));
+	// The file ends inside a record of a kind that holds no messages (a
+	// power cut during the MessageIndex records after a chunk): no record
+	// that checks out follows, so nothing readable was lost with it.
+	const bool cut_index = resume == kNone && defined(o) && o != op(Opcode::Chunk) &&
+			       o != op(Opcode::Message) && size_ - at >= kPre && readAt(at, kPre, pre) == 0 &&
+			       getLe(pre + 1, 8) > size_ - at - kPre && getLe(pre + 1, 8) <= kMaxRecordBytes;
 	bool wait = false;
 	if (summary_ok_) {
 		lostFromIndex(at, to, &d);
-	} else if (no_messages) {
+	} else if (no_messages || cut_index) {
 		d.messages_lost = 0;
 	} else if (resume != kNone) {
 		// Only chunks are followed by MessageIndex records: those that

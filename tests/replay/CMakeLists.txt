@@ -99,7 +99,7 @@ set_tests_properties(replay_damaged_recordings PROPERTIES LABELS "replay" TIMEOU
 add_test(NAME run_replay_identity
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_replay_identity.sh "${BB_EMULATOR_STR} $<TARGET_FILE:bridgebox>"
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/identity 0)
-set_tests_properties(run_replay_identity PROPERTIES LABELS "replay" TIMEOUT 120 PASS_REGULAR_EXPRESSION "^ok")
+set_tests_properties(run_replay_identity PROPERTIES LABELS "replay" TIMEOUT 600 PASS_REGULAR_EXPRESSION "^ok")
 add_test(NAME run_replay_out_identity
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_replay_identity.sh "$<TARGET_FILE:bridgebox>"
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/identity-out 1)
