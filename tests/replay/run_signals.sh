@@ -26,6 +26,8 @@ wait_for() {
 printf 'version: 1\n' > "$cfg"
 $bb run --config "$cfg" --display none > "$dir/run.out" 2> "$log" &
 pid=$!
+# A failed check must not leave run behind (it draws at the frame rate).
+trap 'kill $pid 2>/dev/null' EXIT
 wait_for "^run: running" 1
 printf 'version: 1\noverlays:\n  palette: purple\n' > "$cfg"
 kill -HUP $pid
