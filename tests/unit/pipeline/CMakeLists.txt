@@ -11,3 +11,14 @@ add_custom_target(update-golden-trace
           --gtest_filter=GoldenTrace.SampleVoyageMatchesTheCommittedTrace
   DEPENDS pipeline_golden_trace
   COMMENT "Rewriting tests/replay/golden/pipeline_trace.txt: review the diff before committing")
+# Host only, for now: the aarch64 build's simulator prints a few NMEA
+# positions one last digit apart (libm's sin/cos differ between the two
+# architectures), and the IMU-less velocity of the first second, a
+# difference of two fixes 0.2 s apart, turns that into 0.1 m/s (seen in the
+# cross-built run of 2026-12-19). The box's path itself is compared across
+# runs by run_replay_identity, which the cross build runs. To run it there,
+# the trace must be made from a recording committed to tests/data instead
+# of one simulated in the test.
+if(CMAKE_CROSSCOMPILING)
+  set_tests_properties(pipeline_golden_trace PROPERTIES DISABLED TRUE)
+endif()
