@@ -13,7 +13,7 @@ GEN     := -G Ninja
 SYSROOT := $(CURDIR)/build/sysroot-arm64
 CTEST   := ctest --output-on-failure --no-tests=error -j$(JOBS)
 
-.PHONY: all deps build demo test test-host test-asan test-aarch64 test-fuzz bench clean update-golden
+.PHONY: all deps build demo test test-host test-asan test-aarch64 test-fuzz bench clean update-golden envelope
 
 all: build
 
@@ -34,6 +34,14 @@ demo: build
 update-golden: build
 	$(CMAKE) --build build --target update-golden
 	git diff --stat -- tests/replay/golden tests/data/nmea-gpsd
+
+# The fusion filter over its operating envelope (docs/FUSION.md, 6a): every
+# cell of config/scenarios/envelope/cells.yaml over 10 seeds, the table
+# written into docs/FUSION.md (about 10 minutes on 2 cores). Review the
+# diff; commit it with the machine and date it names.
+envelope: build
+	build/bin/bridgebox envelope config/scenarios/envelope/cells.yaml --update docs/FUSION.md
+	git diff --stat -- docs/FUSION.md
 
 test: deps test-host test-asan test-aarch64 test-fuzz
 	@echo "make test: host, sanitizer, aarch64 (QEMU) and fuzz suites passed"

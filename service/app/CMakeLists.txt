@@ -24,7 +24,7 @@ target_link_libraries(bb_app PUBLIC bb_config bb_log bb_core bb_serial bb_nmea b
 target_include_directories(bb_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # bridgebox: for users and development machines, with `bridgebox sim`.
-add_executable(bridgebox main.cpp cmd_sim.cpp replay_report.cpp)
+add_executable(bridgebox main.cpp cmd_sim.cpp cmd_envelope.cpp replay_report.cpp)
 target_link_libraries(bridgebox PRIVATE bb_app bb_sim bb_eval bb_build_flags)
 
 # bridgebox-box: what the box runs, without the simulator and the evaluation.

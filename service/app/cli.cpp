@@ -25,6 +25,7 @@ const Command *commands()
 		{"check-scenario", "validate a simulator scenario", cmdCheckScenario},
 		{"scenario-schema", "print the reference of every scenario key", cmdScenarioSchema},
 		{"contact-sheet", "render a scenario's camera under each visual condition", cmdContactSheet},
+		{"envelope", "measure the filter over the operating envelope of simulated voyages", cmdEnvelope},
 		{nullptr, nullptr, nullptr},
 	};
 	return list;

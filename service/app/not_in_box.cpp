@@ -43,6 +43,11 @@ int cmdContactSheet(int, char **)
 	return notInThisBuild("contact-sheet");
 }
 
+int cmdEnvelope(int, char **)
+{
+	return notInThisBuild("envelope");
+}
+
 bool replayReportBuilt()
 {
 	return false;

@@ -78,8 +78,12 @@ void bindFusionHeading(Binder &b, FusionHeading &c)
 void bindFusion(Binder &b, FusionConfig &c)
 {
 	b.key("delay_horizon_ms", c.delay_horizon_ms).def(400).range(0, 5000).unit("ms")
-		.doc("The filter runs this far behind the newest IMU sample so that late measurements are fused at "
-		     "their time of validity; larger than the largest sensor latency plus a GNSS epoch.");
+		.doc("The least the filter runs behind the newest IMU sample, so that late measurements are fused "
+		     "at their time of validity. The horizon grows by itself to the largest delay of the last 60 s "
+		     "(a 1 Hz GNSS epoch on a 4800 Bd line arrives 0.7 s after its time), up to delay_horizon_max_ms.");
+	b.key("delay_horizon_max_ms", c.delay_horizon_max_ms).def(3000).range(0, 10000).unit("ms")
+		.doc("The most the horizon grows to: a measurement that arrives later than this after its time of "
+		     "validity is counted late and not fused (GNSS LATE), and the pose history keeps this plus 2 s.");
 	b.key("imu_less_tilt_sigma_deg", c.imu_less_tilt_sigma_deg).def(2.0).range(0, 45).unit("deg")
 		.doc("Roll/pitch 1-sigma reported without an IMU (roll and pitch are then taken as zero).");
 	b.section("imu", c.imu, bindFusionImuNoise).doc("IMU noise model.");

@@ -223,9 +223,14 @@ void TruthEvaluator::onTruthShip(const uint8_t *data, size_t len, const fusion::
 	const Eigen::Vector3d p_e_P = p_e_es + R_e_s * Eigen::Vector3d(2000 + p_s_sc.x(), -500, 13);
 	const Eigen::Matrix3d R_e_c = R_e_s * R_s_c;
 	const Eigen::Vector3d p_e_c = p_e_es + R_e_s * p_s_sc;
+	// Drawn as the overlay draws a point at sea: its height above the
+	// estimated sea surface (pose::seaSurfaceHeight_m).
+	const Geodetic g_P = ecefToGeodetic(p_e_P);
+	const Eigen::Vector3d p_e_P_drawn =
+		geodeticToEcef({g_P.lat_deg, g_P.lon_deg, pose::seaSurfaceHeight_m(e, p_s_sR) + g_P.h_m});
 	Eigen::Vector2d uv_t, uv_e;
 	if (project(K_, R_e_c.transpose() * (p_e_P - p_e_c), &uv_t) &&
-	    project(K_, e.R_e_c.transpose() * (p_e_P - e.p_e_ec_m), &uv_e))
+	    project(K_, e.R_e_c.transpose() * (p_e_P_drawn - e.p_e_ec_m), &uv_e))
 		s.pix_2km = (uv_e - uv_t).norm();
 	else
 		s.pix_2km = NAN;
@@ -244,6 +249,8 @@ void TruthEvaluator::onTruthCamera(const uint8_t *data, size_t len, const fusion
 	R_e_c_true_ = world_->R_e_w() * fromQuat(c.q_w_c);
 	cam_t_ns_ = c.t_mono_ns;
 	cam_est_ = f.poseAt(c.t_mono_ns);
+	const ShipConfig &ship = cfg_.installation.ship;
+	sea_h_est_ = pose::seaSurfaceHeight_m(cam_est_, Eigen::Vector3d(ship.length_m / 2, 0, ship.draft_m));
 	have_cam_ = true;
 }
 
@@ -258,10 +265,17 @@ void TruthEvaluator::onTruthObjects(const uint8_t *data, size_t len)
 			break;
 		if (o.kind != sim::kTruthAid || !o.in_view)
 			continue;
+		// Where the overlay draws it: at the charted position, its height
+		// above the sea on the estimated sea surface (a floating mark is
+		// charted by position and height above the water, not by
+		// ellipsoidal height). The simulator's sea is the ellipsoid.
 		const Eigen::Vector3d p_c(o.p_c_m[0], o.p_c_m[1], o.p_c_m[2]);
 		const Eigen::Vector3d p_e = p_e_ec_true_ + R_e_c_true_ * p_c;
+		const Geodetic g = ecefToGeodetic(p_e);
+		const Eigen::Vector3d p_e_drawn = geodeticToEcef({g.lat_deg, g.lon_deg, sea_h_est_ + g.h_m});
 		Eigen::Vector2d uv_t, uv_e;
-		if (!project(K_, p_c, &uv_t) || !project(K_, cam_est_.R_e_c.transpose() * (p_e - cam_est_.p_e_ec_m), &uv_e))
+		if (!project(K_, p_c, &uv_t) ||
+		    !project(K_, cam_est_.R_e_c.transpose() * (p_e_drawn - cam_est_.p_e_ec_m), &uv_e))
 			continue;
 		RegistrationSample r;
 		r.t_s = (double)(h.t_mono_ns - t0_truth_ns_) * 1e-9;

@@ -54,11 +54,19 @@ bool Fusion::tryAlign(const bb_imu_sample &s)
 
 	x_ = NavState{};
 	x_.t_ns = s.hdr.t_meas_ns;
-	x_.R_e_i = R_e_n * R_n_b * R_b_i.transpose();
-	x_.p_e_ei_m = geodeticToEcef({f.lat_deg, f.lon_deg, h}) - x_.R_e_i * l_i_sa_;
+	// Chip axes to ECEF: chip to body (R_b_i), body to NED, NED to ECEF.
+	// (It was R_b_i transposed, which is the same matrix only for a chip
+	// mounted along the ship's axes or turned 180 degrees about one:
+	// tilted 30 degrees about x it started the filter 60 degrees off in
+	// roll, found by the envelope's imu-tilted cell.)
+	x_.R_e_i = R_e_n * R_n_b * R_b_i;
 	Eigen::Vector3d v_n(std::isnan(f.vel_ned_m_s[0]) ? 0.0 : f.vel_ned_m_s[0],
 			    std::isnan(f.vel_ned_m_s[1]) ? 0.0 : f.vel_ned_m_s[1], 0.0);
 	x_.v_e_ei_m_s = R_e_n * v_n;
+	// The fix is of its own time, the filter starts at the sample's: a
+	// 1 Hz fix can be a second away, 5 m at 10 kn.
+	const double dt_fix_s = ((double)x_.t_ns - (double)f.hdr.t_meas_ns) * 1e-9;
+	x_.p_e_ei_m = geodeticToEcef({f.lat_deg, f.lon_deg, h}) + x_.v_e_ei_m_s * dt_fix_s - x_.R_e_i * l_i_sa_;
 	gnss_err_e_m_.setZero();
 
 	// Initial uncertainty. Levelling under way errs by the ship's own
@@ -91,9 +99,18 @@ bool Fusion::tryAlign(const bb_imu_sample &s)
 	aligned_ = true;
 	history_.clear();
 	pushHistory(kf_.P.topLeftCorner<9, 9>());
-	// Measurements older than the alignment are spent.
+	// Measurements older than the alignment are spent, and so is the fix
+	// the position came from, wherever it is in the queue: fusing it again
+	// would count its information twice.
 	while (!pending_.empty() && pending_.begin()->first <= x_.t_ns)
 		pending_.erase(pending_.begin());
+	for (auto it = pending_.begin(); it != pending_.end();) {
+		if (it->second.kind == Pending::kGnss && it->first <= f.hdr.t_meas_ns)
+			it = pending_.erase(it);
+		else
+			++it;
+	}
+	status_.gnss.fused++;
 	last_gnss_fused_ns_ = last_heading_fused_ns_ = x_.t_ns;
 	return true;
 }

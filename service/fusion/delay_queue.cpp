@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 // The delay queue (PX4 EKF2's delayed-state fusion, docs/FUSION.md, 3): the
-// filter runs delay_horizon_s behind the newest IMU sample, measurements wait
+// filter runs a horizon behind the newest IMU sample, measurements wait
 // ordered by their time of validity and are fused when the filter reaches
 // that time, and the filter's states, with their covariance, go into the
-// pose history for poseAt() in the past.
+// pose history for poseAt() in the past. The horizon is not a constant: it
+// follows the delays the measurements really arrive with (a 4800 Bd line
+// carries a 1 Hz GNSS epoch in 0.6 s), between delay_horizon_s and
+// delay_horizon_max_s.
 #include <bb/fusion/fusion.h>
 
 #include "error_model.h"
@@ -12,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 
 namespace bb::fusion {
@@ -19,7 +23,7 @@ namespace bb::fusion {
 void Fusion::queueImu(const bb_imu_sample &s)
 {
 	imu_queue_.push_back(s);
-	const uint64_t horizon_ns = (uint64_t)(p_.delay_horizon_s * 1e9);
+	const uint64_t horizon_ns = (uint64_t)(horizon_s_ * 1e9);
 	while (!imu_queue_.empty() && imu_queue_.front().hdr.t_meas_ns + horizon_ns <= newest_imu_ns_) {
 		const bb_imu_sample k = imu_queue_.front();
 		imu_queue_.pop_front();
@@ -27,12 +31,33 @@ void Fusion::queueImu(const bb_imu_sample &s)
 	}
 }
 
+void Fusion::noteDelay(uint64_t t_meas_ns)
+{
+	// The delay of this measurement behind the IMU, the time the filter
+	// must wait for it; the horizon is the largest of the last 60 s with
+	// a margin for the jitter of reads (10 % and 50 ms).
+	if (newest_imu_ns_ <= t_meas_ns)
+		return;
+	const double d = sec(newest_imu_ns_, t_meas_ns);
+	while (!delays_.empty() && delays_.back().second <= d)
+		delays_.pop_back();
+	delays_.emplace_back(newest_imu_ns_, d);
+	while (delays_.front().first + 60000000000ULL < newest_imu_ns_)
+		delays_.pop_front();
+	horizon_s_ = std::clamp(delays_.front().second * 1.1 + 0.05, p_.delay_horizon_s,
+				std::max(p_.delay_horizon_s, p_.delay_horizon_max_s));
+}
+
 void Fusion::queueMeasurement(uint64_t t_ns, const Pending &pd, SensorCounters &c)
 {
+	noteDelay(t_ns);
 	// Older than the filter: its time has passed, it can no longer be fused
-	// where it was true.
+	// where it was true. The horizon has grown for the next one (unless
+	// this one is later than the largest horizon).
 	if (aligned_ && t_ns < x_.t_ns) {
 		c.late++;
+		if (pd.kind == Pending::kGnss)
+			last_gnss_late_ns_ = newest_ns_;
 		return;
 	}
 	pending_.emplace(t_ns, pd);
@@ -42,7 +67,7 @@ void Fusion::dropUnbridgeable()
 {
 	// The IMU is away: keep what may still be fused across a short gap,
 	// not more.
-	const uint64_t keep_ns = (uint64_t)((p_.imu_bridge_s + p_.delay_horizon_s) * 1e9);
+	const uint64_t keep_ns = (uint64_t)((p_.imu_bridge_s + horizon_s_) * 1e9);
 	while (!pending_.empty() && pending_.begin()->first + keep_ns < newest_ns_)
 		pending_.erase(pending_.begin());
 }

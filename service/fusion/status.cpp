@@ -34,6 +34,8 @@ void Fusion::updateStatus(uint64_t t)
 		r |= kReasonGnssRejected;
 	else if (gnss_old)
 		r |= kReasonNoGnss;
+	if (gnss_old && last_gnss_late_ns_ && sec(t, last_gnss_late_ns_) <= p_.gnss_timeout_s)
+		r |= kReasonGnssLate; // fixes come, but too late to fuse: not a fix
 	if (heading_frozen_)
 		r |= kReasonHeadingFrozen;
 	else if (heading_rejected_since_ns_ && sec(t, heading_rejected_since_ns_) > 1.0)

@@ -256,9 +256,9 @@ overlay::FrameInput Pipeline::frameInput(uint64_t t_ns)
 	if (p.valid) {
 		// The sea surface: the ship's waterline at midship.
 		const ShipConfig &ship = cfg_.installation.ship;
-		const Eigen::Vector3d wl = p.p_e_es_m + p.R_e_s * Eigen::Vector3d(ship.length_m / 2, 0, ship.draft_m);
-		const Geodetic g = ecefToGeodetic(wl);
-		in.sea_height_m = g.h_m;
+		const Eigen::Vector3d p_s_wl(ship.length_m / 2, 0, ship.draft_m);
+		const Geodetic g = ecefToGeodetic(p.p_e_es_m + p.R_e_s * p_s_wl);
+		in.sea_height_m = pose::seaSurfaceHeight_m(p, p_s_wl);
 		const Eigen::Vector3d v_n = rotationEcefFromNed(g.lat_deg, g.lon_deg).transpose() * p.v_e_es_m_s;
 		in.own.valid = true;
 		in.own.lat_deg = g.lat_deg;
@@ -276,7 +276,15 @@ overlay::FrameInput Pipeline::frameInput(uint64_t t_ns)
 		last_heading_deg_ = p.heading_deg;
 		last_heading_t_ns_ = t_ns;
 		in.own.rot_deg_s = rot_deg_s_;
-		in.own.fix = have_fix_ ? fixName(last_fix_.fix_quality) : "no fix";
+		// Position, SOG and COG are dead-reckoned when the filter has no
+		// fix it trusts, whatever the receiver last said: the panel says
+		// so (with the position sigma it prints beside it).
+		constexpr uint32_t kGnssDoubt = pose::kReasonNoGnss | pose::kReasonGnssLate |
+						pose::kReasonGnssRejected | pose::kReasonGnssFrozen;
+		if (p.reasons & kGnssDoubt)
+			in.own.fix = "DR: " + pose::reasonsText(p.reasons & kGnssDoubt);
+		else
+			in.own.fix = have_fix_ ? fixName(last_fix_.fix_quality) : "no fix";
 		own.lat_deg = g.lat_deg;
 		own.lon_deg = g.lon_deg;
 		own.vel_north_m_s = v_n.x();

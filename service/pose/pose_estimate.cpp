@@ -3,6 +3,8 @@
 // print them.
 #include <bb/pose/pose_estimate.h>
 
+#include <bb/core/geodesy.h>
+
 #include <utility>
 
 namespace bb::pose {
@@ -29,7 +31,7 @@ std::string reasonsText(uint32_t r)
 		{kReasonImuGap, "IMU GAP"},           {kReasonNoGnss, "NO GNSS"},
 		{kReasonGnssRejected, "GNSS REJECTED"}, {kReasonGnssFrozen, "GNSS FROZEN"},
 		{kReasonNoHeading, "HEADING LOST"},   {kReasonHeadingRejected, "HEADING REJECTED"},
-		{kReasonHeadingFrozen, "HEADING FROZEN"},
+		{kReasonHeadingFrozen, "HEADING FROZEN"}, {kReasonGnssLate, "GNSS LATE"},
 	};
 	std::string s;
 	for (const auto &n : names) {
@@ -40,6 +42,11 @@ std::string reasonsText(uint32_t r)
 		}
 	}
 	return s;
+}
+
+double seaSurfaceHeight_m(const PoseEstimate &p, const Eigen::Vector3d &p_s_waterline_m)
+{
+	return ecefToGeodetic(p.p_e_es_m + p.R_e_s * p_s_waterline_m).h_m;
 }
 
 } // namespace bb::pose

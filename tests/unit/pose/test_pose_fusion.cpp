@@ -147,8 +147,9 @@ TEST(PoseFromFusion, APastPoseCarriesTheCovarianceOfItsTime)
 	std::printf("horizontal position sigma: 4.5 s %.4f m, 4.9975 s %.4f m, 5.0 s %.4f m, now (6.0 s) %.4f m\n",
 		    past, before, at_fix, now);
 
-	// Older than the history: a pose, flagged not valid.
-	EXPECT_FALSE(f.poseAt(3000 * kMs).valid);
+	// Older than the history (which starts at the alignment, after 2 s, and
+	// keeps the largest delay horizon + 2 s): a pose, flagged not valid.
+	EXPECT_FALSE(f.poseAt(1500 * kMs).valid);
 }
 
 TEST(PoseFromFusion, PredictionAheadGrowsTheCovariance)

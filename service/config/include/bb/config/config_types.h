@@ -264,6 +264,7 @@ struct FusionHeading {
 struct FusionConfig {
 	FusionConfig();
 	int delay_horizon_ms{};
+	int delay_horizon_max_ms{};
 	double imu_less_tilt_sigma_deg{};
 	FusionImuNoise imu;
 	FusionGnss gnss;

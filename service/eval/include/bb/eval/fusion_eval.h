@@ -89,6 +89,7 @@ private:
 	Eigen::Matrix3d R_e_c_true_ = Eigen::Matrix3d::Identity();
 	Eigen::Vector3d p_e_ec_true_ = Eigen::Vector3d::Zero();
 	fusion::PoseEstimate cam_est_;
+	double sea_h_est_ = 0;     // the estimated sea surface, as the pipeline computes it
 };
 
 // Replays a recording through the Pipeline (no renderer) and evaluates it:

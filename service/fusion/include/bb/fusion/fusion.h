@@ -50,6 +50,7 @@ using pose::kReasonHeadingRejected;
 using pose::kReasonHeadingFrozen;
 using pose::kReasonImuGap;
 using pose::kReasonAligning;
+using pose::kReasonGnssLate;
 using pose::modeName;
 using pose::reasonsText;
 using pose::PoseEstimate;
@@ -110,6 +111,7 @@ private:
 	void queueImu(const bb_imu_sample &s);
 	void queueMeasurement(uint64_t t_ns, const Pending &pd, SensorCounters &c);
 	void dropUnbridgeable();
+	void noteDelay(uint64_t t_meas_ns);
 	void processImu(const bb_imu_sample &s);
 	void fuseDue(uint64_t t_ns);
 	// alignment.cpp
@@ -150,6 +152,12 @@ private:
 	pose::PoseHistory history_;                 // filter states with their covariance
 	uint64_t newest_imu_ns_ = 0;
 	uint64_t newest_ns_ = 0;
+	// The delay horizon: the largest delay of a measurement behind the
+	// newest IMU sample over the last 60 s, within the configured bounds
+	// (a sliding-window maximum: delays in decreasing order).
+	double horizon_s_ = 0;
+	std::deque<std::pair<uint64_t, double>> delays_; // (arrival, delay s)
+	uint64_t last_gnss_late_ns_ = 0;
 
 	// Alignment.
 	Eigen::Vector3d align_accel_sum_ = Eigen::Vector3d::Zero();

@@ -53,7 +53,8 @@ struct FusionParams {
 	std::vector<std::pair<double, double>> deviation_table_rad; // (magnetic heading, deviation)
 
 	// Timing.
-	double delay_horizon_s = 0.4;      // the filter runs this far behind the newest IMU sample
+	double delay_horizon_s = 0.4;      // the least the filter runs behind the newest IMU sample
+	double delay_horizon_max_s = 3.0;  // the most: a measurement older than this is late
 	double imu_less_tilt_sigma_rad = 0.035; // roll/pitch 1-sigma reported without an IMU
 };
 

@@ -26,6 +26,7 @@ enum FusionReason : uint32_t {
 	kReasonHeadingFrozen = 1u << 6,
 	kReasonImuGap = 1u << 7,         // a gap in the IMU samples in the last second
 	kReasonAligning = 1u << 8,       // waiting for IMU levelling, a fix and a heading
+	kReasonGnssLate = 1u << 9,       // fixes arrive later than the largest delay horizon
 };
 
 std::string reasonsText(uint32_t reasons); // "NO GNSS, HEADING FROZEN"
@@ -54,5 +55,15 @@ struct PoseEstimate {
 	Eigen::Matrix3d P_pos_e = Eigen::Matrix3d::Zero();   // IMU position covariance, ECEF, m^2
 	double sigma_att_max_deg() const { return sigma_att_ned_deg.maxCoeff(); }
 };
+
+// The ellipsoidal height of the sea surface at the ship: her waterline
+// (p_s_waterline_m, ship frame; midship at the draft) through the pose.
+// Floating things (buoys, the sea grid, rings, the track, ships'
+// waterlines) are drawn at this height plus their own height above the
+// water, so the estimate's vertical error, which is the GNSS receiver's
+// (metres), is the same in the camera and in the sea and cancels: what is
+// left is the camera's known height above the water, from the installation
+// (docs/FUSION.md, "The sea surface is a known plane").
+double seaSurfaceHeight_m(const PoseEstimate &p, const Eigen::Vector3d &p_s_waterline_m);
 
 } // namespace bb::pose

@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: MIT
+// Cells of the operating envelope (config/scenarios/envelope/cells.yaml)
+// that once broke the filter, each run once through the box's replay path
+// (the full table over seeds is `make envelope`, docs/FUSION.md), and the
+// cells file itself.
+#include "fusion_sim_util.h"
+
+#include <bb/eval/envelope.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+namespace {
+
+using bb::eval::EnvelopeCell;
+using bb::eval::EnvelopeSpec;
+using bb::eval::FusionReplayResult;
+
+const std::string kCells = std::string(BB_SOURCE_DIR) + "/config/scenarios/envelope/cells.yaml";
+
+EnvelopeCell cell(const std::string &name)
+{
+	EnvelopeSpec spec;
+	std::vector<std::string> errors;
+	EXPECT_EQ(bb::eval::loadEnvelope(kCells, &spec, &errors), 0) << (errors.empty() ? "" : errors[0]);
+	for (const EnvelopeCell &c : spec.cells)
+		if (c.name == name)
+			return c;
+	ADD_FAILURE() << "no cell " << name;
+	return {};
+}
+
+FusionReplayResult run(const EnvelopeCell &c)
+{
+	FusionReplayResult r;
+	std::string why;
+	const std::string tmp = "/tmp/bb-test-envelope-" + std::to_string(getpid()) + ".mcap";
+	EXPECT_EQ(bb::eval::runEnvelopeCell(c, 0, tmp, &r, &why), 0) << why;
+	return r;
+}
+
+double maxAbsAfter(const FusionReplayResult &r, double from_s, double bb::eval::FusionErrorSample::*m)
+{
+	double v = 0;
+	for (const auto &x : r.series)
+		if (x.t_s >= from_s)
+			v = std::max(v, std::fabs(x.*m));
+	return v;
+}
+
+// NMEA 0183's standard line: a 1 Hz epoch of five sentences takes 0.6 s
+// at 4800 Bd. With the fixed 400 ms horizon every fix was late and the
+// filter ran inertial-only, 9 km off after 10 minutes.
+TEST(Envelope, GnssAt4800BdOneHertzIsFused)
+{
+	const FusionReplayResult r = run(cell("gnss-1hz-4800"));
+	const uint64_t valid = r.status.gnss.received - r.status.gnss.invalid;
+	ASSERT_GT(valid, 200u);
+	EXPECT_GE((double)r.status.gnss.fused / valid, 0.99) << r.status.gnss.fused << " of " << valid;
+	EXPECT_EQ(r.status.gnss.late, 0u);
+	EXPECT_LT(maxAbsAfter(r, 30, &bb::eval::FusionErrorSample::err_n_m), 5.0);
+	EXPECT_LT(maxAbsAfter(r, 30, &bb::eval::FusionErrorSample::err_e_m), 5.0);
+}
+
+// An IMU tilted 30 degrees about x and 20 about z in the ship. The filter
+// started with the chip-to-body rotation transposed, which is the same
+// matrix only for chips along the ship's axes: this one began 60 degrees
+// off in roll and never recovered.
+TEST(Envelope, TiltedImuAligns)
+{
+	const FusionReplayResult r = run(cell("imu-tilted"));
+	ASSERT_FALSE(r.series.empty());
+	EXPECT_LT(maxAbsAfter(r, 5, &bb::eval::FusionErrorSample::err_roll_deg), 2.0);
+	EXPECT_LT(maxAbsAfter(r, 5, &bb::eval::FusionErrorSample::err_pitch_deg), 2.0);
+	EXPECT_LT(maxAbsAfter(r, 30, &bb::eval::FusionErrorSample::err_heading_deg), 1.0);
+	// Before: 3 of 1200 fixes fused, the rest rejected.
+	EXPECT_GE((double)r.status.gnss.fused / (r.status.gnss.received - r.status.gnss.invalid), 0.98);
+}
+
+// Buoys float: they are drawn on the estimated sea surface, so the GNSS
+// height error (metres) cancels between camera and sea. On the sample
+// voyage they were 8.5 px RMS, 25 px max when drawn from ellipsoidal
+// heights; the target is 4 / 12, and the 2 km point 2 px.
+TEST(Envelope, SampleVoyageBuoysRegister)
+{
+	const std::string yaml = bb::test::readText(std::string(BB_SOURCE_DIR) + "/config/scenarios/sample-voyage.yaml");
+	const FusionReplayResult r = bb::test::runVoyageYaml(yaml, "sample-voyage");
+	std::vector<double> px, px2;
+	for (const auto &g : r.registration)
+		if (g.t_s >= 60)
+			px.push_back(g.err_px);
+	for (const auto &x : r.series)
+		if (x.t_s >= 60 && std::isfinite(x.pix_2km))
+			px2.push_back(x.pix_2km);
+	ASSERT_GT(px.size(), 1000u);
+	const bb::eval::ErrorStats b = bb::eval::errorStats(px), k = bb::eval::errorStats(px2);
+	std::printf("buoys in view after 60 s: %.2f px RMS, %.2f max (%zu); 2 km: %.2f RMS, %.2f max\n", b.rms, b.max,
+		    b.n, k.rms, k.max);
+	EXPECT_LE(b.rms, 4.0);
+	EXPECT_LE(b.max, 12.0);
+	EXPECT_LE(k.rms, 2.0);
+}
+
+std::string writeTemp(const std::string &name, const std::string &text)
+{
+	const std::string p = "/tmp/bb-test-envelope-" + std::to_string(getpid()) + "-" + name;
+	std::ofstream(p) << text;
+	return p;
+}
+
+TEST(EnvelopeCells, MapsMergeListsReplace)
+{
+	const std::string base = writeTemp("base.yaml", "version: 1\nname: b\nimu: {noise: set1, odr_hz: 200}\n"
+							"gnss: {outages: [{start_s: 1, duration_s: 2}]}\n");
+	const std::string cells = writeTemp("cells.yaml", "base: " + base.substr(base.rfind('/') + 1) +
+							      "\nseeds: 3\ncells:\n  - name: a\n    what: x\n"
+							      "    scenario: {imu: {noise: set2}, gnss: {outages: []}}\n");
+	EnvelopeSpec spec;
+	std::vector<std::string> errors;
+	ASSERT_EQ(bb::eval::loadEnvelope(cells, &spec, &errors), 0) << (errors.empty() ? "" : errors[0]);
+	ASSERT_EQ(spec.cells.size(), 1u);
+	EXPECT_EQ(spec.seeds, 3);
+	const std::string &y = spec.cells[0].scenario_yaml;
+	EXPECT_NE(y.find("noise: set2"), std::string::npos) << y;
+	EXPECT_NE(y.find("odr_hz: 200"), std::string::npos) << y; // kept from the base
+	EXPECT_EQ(y.find("start_s"), std::string::npos) << y;     // the list was replaced
+	EXPECT_NE(y.find("name: a"), std::string::npos) << y;
+	unlink(base.c_str());
+	unlink(cells.c_str());
+}
+
+TEST(EnvelopeCells, ErrorsNameFileAndLine)
+{
+	const std::string cells = writeTemp("bad.yaml", "base: nowhere.yaml\ncells:\n  - what: no name\n");
+	EnvelopeSpec spec;
+	std::vector<std::string> errors;
+	EXPECT_EQ(bb::eval::loadEnvelope(cells, &spec, &errors), -EINVAL);
+	ASSERT_FALSE(errors.empty());
+	EXPECT_NE(errors[0].find("nowhere.yaml"), std::string::npos) << errors[0];
+	unlink(cells.c_str());
+}
+
+TEST(EnvelopeCells, NeesBoundsOfTenRuns)
+{
+	// chi-square(30) / 10: 16.79 / 10 and 46.98 / 10.
+	double lo, hi;
+	bb::eval::neesBounds(3, 10, &lo, &hi);
+	EXPECT_NEAR(lo, 1.679, 0.01);
+	EXPECT_NEAR(hi, 4.698, 0.01);
+}
+
+} // namespace
