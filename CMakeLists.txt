@@ -6,6 +6,14 @@ option(BB_BUILD_TESTS "Build the tests" ON)
 option(BB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BB_WERROR "Treat warnings as errors" OFF)
 option(BB_FUZZ "Build the libFuzzer harnesses (clang only; make test-fuzz)" OFF)
+option(BB_BUILD_BENCH "Build the benchmark programs (make bench)" ON)
+# Which unit suites to build: "all" (the host build) or "input" (the
+# sanitizer and QEMU builds of `make test`: every suite of code that takes
+# outside data or runs on the box's input path, and every replay test; the
+# simulator's, renderer's and the filter's own statistical suites run once,
+# in the host build). docs/TESTING.md says why.
+set(BB_TEST_SET "all" CACHE STRING "all | input")
+set_property(CACHE BB_TEST_SET PROPERTY STRINGS all input)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -39,7 +47,9 @@ set_target_properties(GeographicLib::GeographicLib PROPERTIES
 
 add_subdirectory(drivers)
 add_subdirectory(service)
-add_subdirectory(bench)
+if(BB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 
 if(BB_BUILD_TESTS)
   enable_testing()

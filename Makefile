@@ -49,9 +49,16 @@ test: deps test-host test-asan test-aarch64 test-fuzz
 test-host: build
 	$(CTEST) --test-dir build
 
+# The sanitizer and QEMU builds build what `make test` runs there and no
+# more (BB_TEST_SET=input, no benchmarks; line tables only, -g1, which
+# symbolizes every report and compiles a third faster than -g): the
+# simulator's, renderer's and filter's statistical suites run in the host
+# build (docs/TESTING.md, "Three builds").
+TEST_BUILD_OPTS := -DBB_TEST_SET=input -DBB_BUILD_BENCH=OFF
+
 build/asan/build.ninja:
-	$(CMAKE) -S . -B build/asan $(GEN) -DCMAKE_BUILD_TYPE=Debug -DBB_SANITIZE=ON \
-		"-DCMAKE_C_FLAGS_DEBUG=-g -O1" "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1"
+	$(CMAKE) -S . -B build/asan $(GEN) -DCMAKE_BUILD_TYPE=Debug -DBB_SANITIZE=ON $(TEST_BUILD_OPTS) \
+		"-DCMAKE_C_FLAGS_DEBUG=-g1 -O1" "-DCMAKE_CXX_FLAGS_DEBUG=-g1 -O1"
 
 test-asan: deps build/asan/build.ninja
 	$(CMAKE) --build build/asan -j$(JOBS)
@@ -62,7 +69,8 @@ $(SYSROOT)/.bb-sysroot-packages: deploy/packages/sysroot-arm64.txt
 	sh deploy/toolchains/make-sysroot.sh $(SYSROOT)
 
 build/aarch64/build.ninja: $(SYSROOT)/.bb-sysroot-packages
-	$(CMAKE) -S . -B build/aarch64 $(GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	$(CMAKE) -S . -B build/aarch64 $(GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(TEST_BUILD_OPTS) \
+		"-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" \
 		-DCMAKE_TOOLCHAIN_FILE=$(CURDIR)/deploy/toolchains/aarch64-linux-gnu.cmake \
 		-DBB_SYSROOT=$(SYSROOT)
 
