@@ -91,10 +91,19 @@ set_tests_properties(run_records PROPERTIES LABELS "replay" TIMEOUT 120 PASS_REG
 # bytes, corrupt chunk lengths with and without the summary, a corrupt
 # footer, and the file a kill -9 of `run` leaves, through info, replay and
 # replay --report: what is readable is read, the loss is said, exit 1.
+# Under QEMU every command is about 20x slower: 6 cuts instead of 20 there.
+if(CMAKE_CROSSCOMPILING)
+  set(BB_DAMAGE_CUTS 6)
+else()
+  set(BB_DAMAGE_CUTS 20)
+endif()
 add_test(NAME replay_damaged_recordings
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/damage_check.py "${BB_EMULATOR_STR} $<TARGET_FILE:bridgebox>"
-    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/damage)
-set_tests_properties(replay_damaged_recordings PROPERTIES LABELS "replay" TIMEOUT 900 PASS_REGULAR_EXPRESSION "^ok")
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/damage ${BB_DAMAGE_CUTS})
+# COST: the longest tests start first, so that the other core is not idle
+# at the end of a ctest -j run (a fresh tree has no CTestCostData yet).
+set_tests_properties(replay_damaged_recordings PROPERTIES LABELS "replay" TIMEOUT 900 PASS_REGULAR_EXPRESSION "^ok"
+  COST 1000)
 # A replay is by construction what the box did: run's poses = replay's poses, bit for bit.
 add_test(NAME run_replay_identity
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_replay_identity.sh "${BB_EMULATOR_STR} $<TARGET_FILE:bridgebox>"

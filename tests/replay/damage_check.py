@@ -8,7 +8,10 @@ and `frames` are run on each copy. Each must read what is readable, say what
 it lost, and exit 0 (clean), 1 (damaged) or 2 (nothing readable); never
 crash, never call a damaged file complete.
 
-  usage: damage_check.py "EMULATOR BRIDGEBOX" SOURCE_DIR WORKDIR
+  usage: damage_check.py "EMULATOR BRIDGEBOX" SOURCE_DIR WORKDIR [CUTS]
+
+CUTS: how many truncation points (20; the QEMU build takes 6, every kind of
+cut is among them, each command is 20x slower there).
 """
 import os
 import re
@@ -20,6 +23,7 @@ import sys
 
 bb = shlex.split(sys.argv[1])
 src, work = sys.argv[2], sys.argv[3]
+n_cuts = int(sys.argv[4]) if len(sys.argv) > 4 else 20
 MAGIC = b"\x89MCAP0\r\n"
 failures = []
 
@@ -95,9 +99,9 @@ def damaged(name, blob, want_rc=(1,), min_messages=0, commands=("info", "replay"
 # Truncation at 20 points spread over the file (a power cut): every reader
 # reads the prefix; the recorded configuration is found although the
 # summary is gone, so --report runs.
-for k in range(1, 21):
-    cut = len(MAGIC) + 64 + (len(data) - len(MAGIC) - 64) * k // 21
-    cmds = ("info", "replay", "report") if k % 5 == 0 else ("info", "replay")
+for k in range(1, n_cuts + 1):
+    cut = len(MAGIC) + 64 + (len(data) - len(MAGIC) - 64) * k // (n_cuts + 1)
+    cmds = ("info", "replay", "report") if k % 5 == 0 or (n_cuts < 10 and k % 3 == 0) else ("info", "replay")
     # The first cut may fall before the first message: nothing readable.
     damaged("cut-%02d" % k, data[:cut], want_rc=(1, 2) if k == 1 else (1,), min_messages=1 if k > 2 else 0,
             commands=cmds)

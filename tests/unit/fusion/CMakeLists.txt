@@ -10,7 +10,7 @@ bb_add_gtest(fusion_faults SOURCES test_fusion_faults.cpp LIBS bb_eval bb_sim bb
 bb_add_gtest(fusion_nees SOURCES test_fusion_nees.cpp LIBS bb_eval bb_sim bb_fusion)
 # Whole simulated voyages: a few seconds natively, minutes under the
 # sanitizers or QEMU.
-set_tests_properties(fusion_targets fusion_faults fusion_nees PROPERTIES TIMEOUT 1200)
+set_tests_properties(fusion_targets fusion_faults fusion_nees PROPERTIES TIMEOUT 1200 COST 800)
 # Cells of the operating envelope that once broke the filter, and the
 # cells file (config/scenarios/envelope/cells.yaml).
 bb_add_gtest(fusion_envelope SOURCES test_fusion_envelope.cpp LIBS bb_eval bb_sim bb_fusion)

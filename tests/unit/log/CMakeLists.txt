@@ -20,3 +20,6 @@ add_test(NAME log_mcap_python
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/python/run_check.sh ${BB_PYENV_DIR}
           $<TARGET_FILE:mcap_write_sample> $<TARGET_FILE:mcap_read_dump> "${BB_EMULATOR_STR}")
 set_tests_properties(log_mcap_python PROPERTIES LABELS "python" TIMEOUT 600)
+# The longest of the suite: started first (COST) so that ctest -j does not
+# end on one core.
+set_tests_properties(log_mcap_truncation log_mcap_damage PROPERTIES COST 500)

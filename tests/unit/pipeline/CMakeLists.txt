@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 bb_add_gtest(pipeline_voyage SOURCES test_pipeline.cpp LIBS bb_pipeline bb_sim bb_log bb_config)
-set_tests_properties(pipeline_voyage PROPERTIES TIMEOUT 1200)
+set_tests_properties(pipeline_voyage PROPERTIES TIMEOUT 1200 COST 500)
 # The complete text golden of fusion output and draw lists
 # (tests/replay/golden/pipeline_trace.txt); `make update-golden` rewrites it.
 bb_add_gtest(pipeline_golden_trace SOURCES test_golden_trace.cpp LIBS bb_pipeline bb_sim bb_log bb_config)
