@@ -44,8 +44,7 @@ void Fusion::noteDelay(uint64_t t_meas_ns)
 	delays_.emplace_back(newest_imu_ns_, d);
 	while (delays_.front().first + 60000000000ULL < newest_imu_ns_)
 		delays_.pop_front();
-	horizon_s_ = std::clamp(delays_.front().second * 1.1 + 0.05, p_.delay_horizon_s,
-				std::max(p_.delay_horizon_s, p_.delay_horizon_max_s));
+	horizon_s_ = std::clamp(delays_.front().second * 1.1 + 0.05, p_.delay_horizon_s, p_.delay_horizon_max_s);
 }
 
 void Fusion::queueMeasurement(uint64_t t_ns, const Pending &pd, SensorCounters &c)

@@ -18,7 +18,10 @@ Fusion::Fusion(const FusionParams &p) : p_(p)
 	extrinsics_.p_s_si_m = p_.p_s_si_m;
 	extrinsics_.R_s_c = p_.R_s_c;
 	extrinsics_.p_s_sc_m = p_.p_s_sc_m;
-	history_.setKeep((uint64_t)((std::max(p_.delay_horizon_s, p_.delay_horizon_max_s) + 2.0) * 1e9));
+	// The largest horizon is never below the least (a config that says so
+	// is read as the least), so that the clamp below has a range.
+	p_.delay_horizon_max_s = std::max(p_.delay_horizon_s, p_.delay_horizon_max_s);
+	history_.setKeep((uint64_t)((p_.delay_horizon_max_s + 2.0) * 1e9));
 	horizon_s_ = p_.delay_horizon_s;
 	imu_less_ = !p_.imu_enabled;
 }

@@ -256,9 +256,8 @@ overlay::FrameInput Pipeline::frameInput(uint64_t t_ns)
 	if (p.valid) {
 		// The sea surface: the ship's waterline at midship.
 		const ShipConfig &ship = cfg_.installation.ship;
-		const Eigen::Vector3d p_s_wl(ship.length_m / 2, 0, ship.draft_m);
-		const Geodetic g = ecefToGeodetic(p.p_e_es_m + p.R_e_s * p_s_wl);
-		in.sea_height_m = pose::seaSurfaceHeight_m(p, p_s_wl);
+		const Geodetic g = pose::seaSurfacePoint(p, Eigen::Vector3d(ship.length_m / 2, 0, ship.draft_m));
+		in.sea_height_m = g.h_m;
 		const Eigen::Vector3d v_n = rotationEcefFromNed(g.lat_deg, g.lon_deg).transpose() * p.v_e_es_m_s;
 		in.own.valid = true;
 		in.own.lat_deg = g.lat_deg;

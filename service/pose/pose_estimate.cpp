@@ -44,9 +44,14 @@ std::string reasonsText(uint32_t r)
 	return s;
 }
 
+Geodetic seaSurfacePoint(const PoseEstimate &p, const Eigen::Vector3d &p_s_waterline_m)
+{
+	return ecefToGeodetic(p.p_e_es_m + p.R_e_s * p_s_waterline_m);
+}
+
 double seaSurfaceHeight_m(const PoseEstimate &p, const Eigen::Vector3d &p_s_waterline_m)
 {
-	return ecefToGeodetic(p.p_e_es_m + p.R_e_s * p_s_waterline_m).h_m;
+	return seaSurfacePoint(p, p_s_waterline_m).h_m;
 }
 
 } // namespace bb::pose

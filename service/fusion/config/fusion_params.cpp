@@ -68,7 +68,7 @@ FusionParams fusionParamsFromConfig(const Config &c)
 	std::sort(p.deviation_table_rad.begin(), p.deviation_table_rad.end());
 
 	p.delay_horizon_s = f.delay_horizon_ms / 1000.0;
-	p.delay_horizon_max_s = std::max(f.delay_horizon_max_ms, f.delay_horizon_ms) / 1000.0;
+	p.delay_horizon_max_s = f.delay_horizon_max_ms / 1000.0;
 	p.imu_less_tilt_sigma_rad = deg2rad(f.imu_less_tilt_sigma_deg);
 	return p;
 }

@@ -5,6 +5,8 @@
 // on the filter. bb/fusion/fusion.h re-exports these names in bb::fusion.
 #pragma once
 
+#include <bb/core/geodesy.h>
+
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -65,5 +67,7 @@ struct PoseEstimate {
 // left is the camera's known height above the water, from the installation
 // (docs/FUSION.md, "The sea surface is a known plane").
 double seaSurfaceHeight_m(const PoseEstimate &p, const Eigen::Vector3d &p_s_waterline_m);
+// The same waterline point as latitude, longitude and that height.
+Geodetic seaSurfacePoint(const PoseEstimate &p, const Eigen::Vector3d &p_s_waterline_m);
 
 } // namespace bb::pose
