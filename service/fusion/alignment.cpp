@@ -7,6 +7,7 @@
 
 #include "fusion_util.h"
 #include "gnss_fix.h"
+#include "measurement_models.h"
 
 #include <bb/core/frames.h>
 #include <bb/core/geodesy.h>
@@ -17,6 +18,28 @@
 #include <cmath>
 
 namespace bb::fusion {
+
+namespace {
+
+// A position taken from a fix is the antenna's minus the lever arm turned by
+// the estimated attitude: its error is the fix's plus S datt, S the position
+// model's attitude block. Dropped, the pair (position, attitude) would look
+// independently known, and the next fixes would "measure" the attitude
+// through the lever arm from nothing: with the antenna 60 m forward and 24 m
+// up and 0.1 m of white fix noise the filter claimed roll to 0.3 degrees and
+// was 0.9 degrees off (the envelope's lever-arm diagnosis).
+void correlatePositionWithAttitude(Covariance &P, const Eigen::Matrix3d &S)
+{
+	const Eigen::Matrix<double, 3, kStates> SPa = S * P.middleRows<3>(kAtt);
+	// Every state's covariance with the attitude carries over, the
+	// position's own (with the fix's error) is already in place.
+	P.middleRows<3>(kPos) += SPa;
+	P.middleCols<3>(kPos) += SPa.transpose();
+	P.block<3, 3>(kPos, kPos) -= SPa.middleCols<3>(kPos) + SPa.middleCols<3>(kPos).transpose();
+	P.block<3, 3>(kPos, kPos) += S * P.block<3, 3>(kAtt, kAtt) * S.transpose();
+}
+
+} // namespace
 
 bool Fusion::tryAlign(const bb_imu_sample &s)
 {
@@ -95,6 +118,11 @@ bool Fusion::tryAlign(const bb_imu_sample &s)
 	// GNSS error state (estimate 0, error -b) is anti-correlated with it.
 	P.block<3, 3>(kPos, kGnssErr) = -Pb;
 	P.block<3, 3>(kGnssErr, kPos) = -Pb;
+	// The fix moved to the filter's time by the velocity: dp += dv dt_fix.
+	P.block<3, 3>(kPos, kPos) += dt_fix_s * dt_fix_s * P.block<3, 3>(kVel, kVel);
+	P.block<3, 3>(kPos, kVel) = dt_fix_s * P.block<3, 3>(kVel, kVel);
+	P.block<3, 3>(kVel, kPos) = P.block<3, 3>(kPos, kVel).transpose();
+	correlatePositionWithAttitude(P, gnssPositionModel(x_, l_i_sa_, gnss_err_e_m_).H.block<3, 3>(0, kAtt));
 
 	aligned_ = true;
 	history_.clear();
@@ -143,6 +171,7 @@ void Fusion::resetToGnss(const bb_gnss_fix &f)
 	P.block<3, 3>(kGnssErr, kGnssErr) = Pb;
 	P.block<3, 3>(kPos, kGnssErr) = -Pb;
 	P.block<3, 3>(kGnssErr, kPos) = -Pb;
+	correlatePositionWithAttitude(P, gnssPositionModel(x_, l_i_sa_, gnss_err_e_m_).H.block<3, 3>(0, kAtt));
 	status_.gnss_resets++;
 }
 

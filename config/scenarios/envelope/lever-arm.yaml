@@ -3,7 +3,9 @@
 # IMU (docs/FUSION.md, 6a). `bridgebox envelope config/scenarios/envelope/lever-arm.yaml`
 # On 2026-12-19 (4 seeds): roll outside 3 sigma 70 % with the antenna 60 m
 # forward and 24 m up (the base), 0 % with it at the IMU, 0 % only above it,
-# 0 % roll but 7.9 % heading only forward of it.
+# 0 % roll but 7.9 % heading only forward of it. The cause: the position
+# taken from the first fix was not correlated with the attitude through the
+# lever arm (alignment.cpp). Since 2026-12-20: 0 % on every axis in all four.
 base: base.yaml
 seeds: 4
 cells:

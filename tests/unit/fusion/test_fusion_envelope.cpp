@@ -21,12 +21,13 @@ using bb::eval::EnvelopeSpec;
 using bb::eval::FusionReplayResult;
 
 const std::string kCells = std::string(BB_SOURCE_DIR) + "/config/scenarios/envelope/cells.yaml";
+const std::string kLeverArm = std::string(BB_SOURCE_DIR) + "/config/scenarios/envelope/lever-arm.yaml";
 
-EnvelopeCell cell(const std::string &name)
+EnvelopeCell cell(const std::string &name, const std::string &file = kCells)
 {
 	EnvelopeSpec spec;
 	std::vector<std::string> errors;
-	EXPECT_EQ(bb::eval::loadEnvelope(kCells, &spec, &errors), 0) << (errors.empty() ? "" : errors[0]);
+	EXPECT_EQ(bb::eval::loadEnvelope(file, &spec, &errors), 0) << (errors.empty() ? "" : errors[0]);
 	for (const EnvelopeCell &c : spec.cells)
 		if (c.name == name)
 			return c;
@@ -50,6 +51,34 @@ double maxAbsAfter(const FusionReplayResult &r, double from_s, double bb::eval::
 		if (x.t_s >= from_s)
 			v = std::max(v, std::fabs(x.*m));
 	return v;
+}
+
+// Share of samples from from_s on whose error is outside 3 sigma.
+double outside3Sigma(const FusionReplayResult &r, double from_s, double bb::eval::FusionErrorSample::*err,
+		     double bb::eval::FusionErrorSample::*sig)
+{
+	size_t n = 0, out = 0;
+	for (const auto &x : r.series)
+		if (x.t_s >= from_s) {
+			n++;
+			out += std::fabs(x.*err) > 3 * (x.*sig);
+		}
+	return n ? (double)out / n : 1.0;
+}
+
+// The antenna 60 m forward of and 24 m above the IMU, a straight line in
+// calm water: nothing makes roll observable beyond the accelerometers. The
+// position taken from the first fix was not correlated with the attitude
+// through the lever arm, so the next fixes "measured" roll to 0.3 degrees;
+// it was 0.9 degrees off, outside 3 sigma in 24 % of samples (this seed).
+TEST(Envelope, LeverArmInventsNoAttitude)
+{
+	const FusionReplayResult r = run(cell("lever-base", kLeverArm));
+	ASSERT_GT(r.series.size(), 2000u);
+	using S = bb::eval::FusionErrorSample;
+	EXPECT_LE(outside3Sigma(r, 10, &S::err_roll_deg, &S::sig_roll_deg), 0.01);
+	EXPECT_LE(outside3Sigma(r, 10, &S::err_pitch_deg, &S::sig_pitch_deg), 0.01);
+	EXPECT_LE(outside3Sigma(r, 10, &S::err_heading_deg, &S::sig_heading_deg), 0.01);
 }
 
 // NMEA 0183's standard line: a 1 Hz epoch of five sentences takes 0.6 s
