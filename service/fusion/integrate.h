@@ -15,12 +15,12 @@
 
 namespace bb::fusion {
 
-// Integrate from s.t_ns to t1_ns, ending with the readings (acc1, gyr1), and
-// propagate the covariance with predict(s, inc) after each mechanization.
-// Across a gap (longer than gap_s) in steps of at most 10 ms with readings
-// interpolated from the previous ones (acc0, gyr0); after each inner step
-// `between` is called so that measurements of the gap are fused at their
-// time. Returns the number of steps.
+// Integrate from s.t_ns to t1_ns, from the readings (acc0, gyr0) at s.t_ns to
+// (acc1, gyr1) at t1_ns, each step with the readings interpolated to its
+// middle, and propagate the covariance with predict(s, inc) after each
+// mechanization. Across a gap (longer than gap_s) in steps of at most 10 ms;
+// after each inner step `between` is called so that measurements of the gap
+// are fused at their time. Returns the number of steps.
 template <class Predict, class Between>
 int integrate(NavState &s, GravityModel &g, double gap_s, const Eigen::Vector3d &acc0, const Eigen::Vector3d &gyr0,
 	      const Eigen::Vector3d &acc1, const Eigen::Vector3d &gyr1, uint64_t t1_ns, Predict predict, Between between)
@@ -32,8 +32,14 @@ int integrate(NavState &s, GravityModel &g, double gap_s, const Eigen::Vector3d 
 	const uint64_t t0 = s.t_ns;
 	for (int k = 1; k <= steps; k++) {
 		const double a = (double)k / steps;
-		const Eigen::Vector3d acc = steps == 1 ? acc1 : Eigen::Vector3d((1 - a) * acc0 + a * acc1);
-		const Eigen::Vector3d gyr = steps == 1 ? gyr1 : Eigen::Vector3d((1 - a) * gyr0 + a * gyr1);
+		// The readings at the middle of the step: a chip's sample is the
+		// rate at its time stamp, and integrating the step that ends at it
+		// with its value alone put the attitude half a sample period late
+		// (2.5 ms at 200 Hz: 0.026 degrees when rolling 10 degrees in 6 s,
+		// six times the filter's roll sigma; the envelope's roll10-6s cell).
+		const double m = (k - 0.5) / steps;
+		const Eigen::Vector3d acc = (1 - m) * acc0 + m * acc1;
+		const Eigen::Vector3d gyr = (1 - m) * gyr0 + m * gyr1;
 		const ImuIncrement inc = mechanize(s, acc, gyr, dt / steps, g);
 		s.t_ns = k == steps ? t1_ns : t0 + (uint64_t)std::llround(a * dt * 1e9);
 		predict(s, inc);

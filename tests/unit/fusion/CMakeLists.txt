@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The fusion filter: pure parts, then measured against simulated voyages.
 bb_add_gtest(fusion_units SOURCES test_fusion_units.cpp LIBS bb_fusion bb_ingest bb_core)
+target_include_directories(fusion_units PRIVATE ${PROJECT_SOURCE_DIR}/service/fusion)
 # The hand-written Jacobians against finite differences; reads the filter's
 # internal headers (error_model.h, measurement_models.h).
 bb_add_gtest(fusion_jacobians SOURCES test_jacobians.cpp LIBS bb_fusion bb_core)

@@ -81,6 +81,19 @@ TEST(Envelope, LeverArmInventsNoAttitude)
 	EXPECT_LE(outside3Sigma(r, 10, &S::err_heading_deg, &S::sig_heading_deg), 0.01);
 }
 
+// Rolling 10 degrees in 6 s (10.5 degrees/s at the zero crossing): the
+// mechanization integrated each sample period with the end reading, half a
+// period late, and the roll error followed the roll rate at 2.5 ms times it,
+// outside 3 sigma in 68 % of samples (this seed).
+TEST(Envelope, SeawayRollIsHonest)
+{
+	const FusionReplayResult r = run(cell("roll10-6s"));
+	ASSERT_GT(r.series.size(), 2000u);
+	using S = bb::eval::FusionErrorSample;
+	EXPECT_LE(outside3Sigma(r, 10, &S::err_roll_deg, &S::sig_roll_deg), 0.01);
+	EXPECT_LE(outside3Sigma(r, 10, &S::err_pitch_deg, &S::sig_pitch_deg), 0.01);
+}
+
 // NMEA 0183's standard line: a 1 Hz epoch of five sentences takes 0.6 s
 // at 4800 Bd. With the fixed 400 ms horizon every fix was late and the
 // filter ran inertial-only, 9 km off after 10 minutes.

@@ -7,6 +7,8 @@
 #include <bb/fusion/fusion.h>
 #include <bb/ingest/nmea_sampler.h>
 
+#include "integrate.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -60,6 +62,25 @@ TEST(Mechanization, GravityTwiceWouldFall)
 	const Eigen::Vector3d p = geodeticToEcef({kLat, kLon, 0.0});
 	const Eigen::Vector3d O(0, 0, kEarthRate_rad_s);
 	EXPECT_GT(O.cross(O.cross(p)).norm(), 0.02);
+}
+
+// A rate that ramps from 0 to 1 rad/s about x between two samples turns the
+// chip by the ramp's mean, half of the end value times the step: integrated
+// with the end value alone, the attitude was half a sample period late.
+TEST(Mechanization, StepsTakeTheReadingsAtTheirMiddle)
+{
+	Eigen::Vector3d f, w;
+	for (const double dt : {0.005, 0.1}) { // one step; a gap in ten 10 ms steps
+		NavState s = atRest(&f, &w);
+		const NavState s0 = s;
+		GravityModel g;
+		const Eigen::Vector3d w1 = w + Eigen::Vector3d(1.0, 0, 0);
+		const int steps = integrate(
+			s, g, 0.05, f, w, f, w1, s.t_ns + (uint64_t)std::llround(dt * 1e9),
+			[](const NavState &, const ImuIncrement &) {}, [](uint64_t) {});
+		EXPECT_EQ(steps, dt > 0.05 ? 10 : 1);
+		EXPECT_NEAR(rotationAngleBetween(s.R_e_i, s0.R_e_i), 0.5 * dt, 1e-6 + 1e-4 * dt) << dt;
+	}
 }
 
 TEST(ErrorState, AttitudeVarianceGrowsWithGyroNoise)
