@@ -16,9 +16,19 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace bb::fusion {
+
+namespace {
+
+// The rate around a measurement: up to this many readings on either side,
+// within this time (25 ms at 200 Hz).
+constexpr int kRateHalfWindow = 5;
+constexpr double kRateWindow_s = 0.03;
+
+} // namespace
 
 void Fusion::queueImu(const bb_imu_sample &s)
 {
@@ -87,6 +97,8 @@ void Fusion::processImu(const bb_imu_sample &s)
 	if (dt > p_.imu_gap_s) {
 		status_.imu_gaps++;
 		last_imu_gap_ns_ = s.hdr.t_meas_ns;
+	} else {
+		imu_period_s_ = dt;
 	}
 	integrate(
 		x_, gravity_, p_.imu_gap_s, last_accel_, last_gyro_, accel, gyro, s.hdr.t_meas_ns,
@@ -95,6 +107,9 @@ void Fusion::processImu(const bb_imu_sample &s)
 	gnss_err_e_m_ *= gnssErrorDecay(dt, p_.noise.gnss_error_correlation_s);
 	last_accel_ = accel;
 	last_gyro_ = gyro;
+	recent_gyro_.emplace_back(s.hdr.t_meas_ns, gyro);
+	while (recent_gyro_.size() > (size_t)kRateHalfWindow + 1)
+		recent_gyro_.pop_front();
 	status_.imu.fused++;
 	// The covariance at the sample's time before the updates made there:
 	// a frame between the previous sample and this one must not get the
@@ -102,6 +117,35 @@ void Fusion::processImu(const bb_imu_sample &s)
 	const pose::PoseCovariance P_prior = kf_.P.topLeftCorner<9, 9>();
 	fuseDue(x_.t_ns);
 	pushHistory(P_prior);
+}
+
+Eigen::Vector3d Fusion::rateAround(uint64_t t_ns, int *n) const
+{
+	// The mean of the newest reading at or before t_ns and as many on
+	// either side of it (the later ones from the queue ahead of the
+	// filter), within kRateWindow_s: centred, so no lag when the ship
+	// rolls, and with the noise of one sample divided by the count.
+	const uint64_t w_ns = (uint64_t)(kRateWindow_s * 1e9);
+	std::array<Eigen::Vector3d, kRateHalfWindow + 1> before;
+	int nb = 0;
+	for (auto it = recent_gyro_.rbegin(); it != recent_gyro_.rend() && nb <= kRateHalfWindow; ++it)
+		if (it->first <= t_ns && t_ns - it->first <= w_ns)
+			before[nb++] = it->second;
+	if (nb == 0) {
+		*n = 1;
+		return last_gyro_;
+	}
+	Eigen::Vector3d sum = before[0];
+	int na = 0;
+	for (const bb_imu_sample &q : imu_queue_) {
+		if (q.hdr.t_meas_ns <= t_ns)
+			continue;
+		if (q.hdr.t_meas_ns - t_ns > w_ns || na >= nb - 1)
+			break;
+		sum += vec(q.gyro_rad_s) + before[++na];
+	}
+	*n = 2 * na + 1;
+	return sum / (double)*n;
 }
 
 void Fusion::fuseDue(uint64_t t_ns)

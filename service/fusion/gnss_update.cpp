@@ -84,12 +84,24 @@ void Fusion::fuseGnss(const bb_gnss_fix &f)
 
 	// Velocity over ground, north and east (RMC/VTG carry no vertical).
 	if (!std::isnan(f.vel_ned_m_s[0]) && !std::isnan(f.vel_ned_m_s[1])) {
-		const MeasurementModel<3> vm = gnssVelocityModel(x_, last_gyro_, l_i_sa_);
+		// The lever arm's velocity from the rate around the fix's time:
+		// from one gyro sample, the noise of the rate (1.4e-3 rad/s per
+		// sample for IMU set 2 at 200 Hz, 0.085 m/s 60 m from the antenna,
+		// more than the receiver's 0.05) was in both the innovation and the
+		// attitude column of H, and their correlation pulled pitch 0.34
+		// degrees off on every seed (imu-set2: 31 % outside 3 sigma). What
+		// noise is left is in R.
+		int n_rate = 1;
+		const Eigen::Vector3d rate = rateAround(t, &n_rate);
+		const MeasurementModel<3> vm = gnssVelocityModel(x_, rate, l_i_sa_);
 		const Eigen::Vector3d v_pred_n = R_n_e * vm.h;
 		const Eigen::Vector2d y(f.vel_ned_m_s[0] - v_pred_n.x(), f.vel_ned_m_s[1] - v_pred_n.y());
 		const Eigen::Matrix<double, 2, kStates> Hv_n = (R_n_e * vm.H).topRows<2>();
 		const double sv2 = p_.gnss_velocity_sigma_m_s * p_.gnss_velocity_sigma_m_s;
-		const Eigen::Matrix2d R = Eigen::Vector2d(sv2, sv2).asDiagonal();
+		const double sw2 = p_.noise.gyro_white_rad_s_rthz * p_.noise.gyro_white_rad_s_rthz / imu_period_s_ / n_rate;
+		const Eigen::Matrix3d L_n = R_n_e * x_.R_e_i * skew(l_i_sa_);
+		const Eigen::Matrix2d R =
+			Eigen::Matrix2d(Eigen::Vector2d(sv2, sv2).asDiagonal()) + sw2 * (L_n * L_n.transpose()).topLeftCorner<2, 2>();
 		if (kf_.update<2>(y, Hv_n, R, p_.gnss_gate_sigma, &dx, &nis))
 			applyCorrection(x_, gnss_err_e_m_, dx);
 		else

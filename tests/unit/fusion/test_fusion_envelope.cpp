@@ -35,12 +35,12 @@ EnvelopeCell cell(const std::string &name, const std::string &file = kCells)
 	return {};
 }
 
-FusionReplayResult run(const EnvelopeCell &c)
+FusionReplayResult run(const EnvelopeCell &c, int seed_index = 0)
 {
 	FusionReplayResult r;
 	std::string why;
 	const std::string tmp = "/tmp/bb-test-envelope-" + std::to_string(getpid()) + ".mcap";
-	EXPECT_EQ(bb::eval::runEnvelopeCell(c, 0, tmp, &r, &why), 0) << why;
+	EXPECT_EQ(bb::eval::runEnvelopeCell(c, seed_index, tmp, &r, &why), 0) << why;
 	return r;
 }
 
@@ -92,6 +92,28 @@ TEST(Envelope, SeawayRollIsHonest)
 	using S = bb::eval::FusionErrorSample;
 	EXPECT_LE(outside3Sigma(r, 10, &S::err_roll_deg, &S::sig_roll_deg), 0.01);
 	EXPECT_LE(outside3Sigma(r, 10, &S::err_pitch_deg, &S::sig_pitch_deg), 0.01);
+}
+
+// IMU set 2 (1e-4 rad/s/rtHz: 1.4e-3 rad/s per sample at 200 Hz) with the
+// antenna 60 m from the IMU: the lever arm's velocity was read from one gyro
+// sample, whose noise was then in both the innovation and H, and pitch came
+// out 0.3-0.4 degrees low on every seed, (err/sigma)^2 about 7 on average
+// (a consistent filter: 1). Now from the rate around the fix's time.
+TEST(Envelope, LeverArmVelocityKeepsPitchHonest)
+{
+	const EnvelopeCell c = cell("imu-set2");
+	double z2 = 0;
+	size_t n = 0;
+	for (int seed = 0; seed < 4; seed++) {
+		const FusionReplayResult r = run(c, seed);
+		for (const auto &x : r.series)
+			if (x.t_s >= 60) {
+				z2 += (x.err_pitch_deg / x.sig_pitch_deg) * (x.err_pitch_deg / x.sig_pitch_deg);
+				n++;
+			}
+	}
+	ASSERT_GT(n, 5000u);
+	EXPECT_LE(z2 / n, 2.0);
 }
 
 // NMEA 0183's standard line: a 1 Hz epoch of five sentences takes 0.6 s

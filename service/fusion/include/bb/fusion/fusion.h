@@ -119,6 +119,7 @@ private:
 	void resetToGnss(const bb_gnss_fix &f);
 	// gnss_update.cpp, heading_update.cpp
 	void fuseGnss(const bb_gnss_fix &f);
+	Eigen::Vector3d rateAround(uint64_t t_ns, int *n) const;
 	void fuseHeading(const bb_heading &h);
 	double headingSigma(const bb_heading &h) const;
 	bool trueHeading(const bb_heading &h, double *psi_rad) const;
@@ -146,6 +147,10 @@ private:
 	Eigen::Vector3d gnss_err_e_m_ = Eigen::Vector3d::Zero();
 	GravityModel gravity_;
 	Eigen::Vector3d last_accel_ = Eigen::Vector3d::Zero(), last_gyro_ = Eigen::Vector3d::Zero();
+	double imu_period_s_ = 0.005; // of the last step without a gap: the per-sample gyro noise
+	// The last few gyro readings up to x_.t_ns (time, rate), for the rate
+	// around a measurement's time (rateAround).
+	std::deque<std::pair<uint64_t, Eigen::Vector3d>> recent_gyro_;
 
 	std::deque<bb_imu_sample> imu_queue_;       // newer than x_.t_ns
 	std::multimap<uint64_t, Pending> pending_;  // by time of validity
