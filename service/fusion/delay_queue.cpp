@@ -94,16 +94,25 @@ void Fusion::processImu(const bb_imu_sample &s)
 	const double dt = sec(s.hdr.t_meas_ns, x_.t_ns);
 	if (dt <= 0)
 		return;
-	if (dt > p_.imu_gap_s) {
+	const bool gap = dt > p_.imu_gap_s;
+	if (gap) {
 		status_.imu_gaps++;
 		last_imu_gap_ns_ = s.hdr.t_meas_ns;
 	} else {
 		imu_period_s_ = dt;
 	}
+	const Eigen::Vector3d v0 = x_.v_e_ei_m_s;
+	int step = 0;
 	integrate(
 		x_, gravity_, p_.imu_gap_s, last_accel_, last_gyro_, accel, gyro, s.hdr.t_meas_ns,
-		[this](const NavState &x, const ImuIncrement &inc) { kf_.predict(x, inc, p_.noise); },
+		[&](const NavState &x, const ImuIncrement &inc) {
+			kf_.predict(x, inc, p_.noise);
+			if (gap)
+				growForGap(kf_.P, x.R_e_i, motion_, dt, inc.dt_s, ++step);
+		},
 		[this](uint64_t t) { fuseDue(t); });
+	if (!gap)
+		motion_.add((x_.v_e_ei_m_s - v0) / dt, gyro, dt);
 	gnss_err_e_m_ *= gnssErrorDecay(dt, p_.noise.gnss_error_correlation_s);
 	last_accel_ = accel;
 	last_gyro_ = gyro;
@@ -132,7 +141,8 @@ Eigen::Vector3d Fusion::rateAround(uint64_t t_ns, int *n) const
 		if (it->first <= t_ns && t_ns - it->first <= w_ns)
 			before[nb++] = it->second;
 	if (nb == 0) {
-		*n = 1;
+		// In an IMU gap: no rate is known there.
+		*n = 0;
 		return last_gyro_;
 	}
 	Eigen::Vector3d sum = before[0];

@@ -82,8 +82,13 @@ void Fusion::fuseGnss(const bb_gnss_fix &f)
 	last_gnss_fused_ns_ = t;
 	status_.gnss.fused++;
 
-	// Velocity over ground, north and east (RMC/VTG carry no vertical).
-	if (!std::isnan(f.vel_ned_m_s[0]) && !std::isnan(f.vel_ned_m_s[1])) {
+	// Velocity over ground, north and east (RMC/VTG carry no vertical),
+	// unless the fix is in an IMU gap: the lever arm's velocity needs the
+	// rate, and the rate before the gap 60 m from the antenna was 1 m/s
+	// off after a second of rolling (the envelope's imu-gaps cell).
+	int n_rate = 0;
+	const Eigen::Vector3d rate = rateAround(t, &n_rate);
+	if (n_rate > 0 && !std::isnan(f.vel_ned_m_s[0]) && !std::isnan(f.vel_ned_m_s[1])) {
 		// The lever arm's velocity from the rate around the fix's time:
 		// from one gyro sample, the noise of the rate (1.4e-3 rad/s per
 		// sample for IMU set 2 at 200 Hz, 0.085 m/s 60 m from the antenna,
@@ -91,8 +96,6 @@ void Fusion::fuseGnss(const bb_gnss_fix &f)
 		// attitude column of H, and their correlation pulled pitch 0.34
 		// degrees off on every seed (imu-set2: 31 % outside 3 sigma). What
 		// noise is left is in R.
-		int n_rate = 1;
-		const Eigen::Vector3d rate = rateAround(t, &n_rate);
 		const MeasurementModel<3> vm = gnssVelocityModel(x_, rate, l_i_sa_);
 		const Eigen::Vector3d v_pred_n = R_n_e * vm.h;
 		const Eigen::Vector2d y(f.vel_ned_m_s[0] - v_pred_n.x(), f.vel_ned_m_s[1] - v_pred_n.y());

@@ -61,9 +61,16 @@ PoseEstimate Fusion::poseAt(uint64_t t_ns) const
 			if (k.hdr.t_meas_ns > t_ns)
 				break;
 			const Eigen::Vector3d a1 = vec(k.accel_m_s2), g1 = vec(k.gyro_rad_s);
+			const double dt = sec(k.hdr.t_meas_ns, s.t_ns);
+			const bool gap = dt > p_.imu_gap_s;
+			int step = 0;
 			integrate(
 				s, grav, p_.imu_gap_s, acc, gyr, a1, g1, k.hdr.t_meas_ns,
-				[&](const NavState &n, const ImuIncrement &inc) { kf.predict(n, inc, p_.noise); },
+				[&](const NavState &n, const ImuIncrement &inc) {
+					kf.predict(n, inc, p_.noise);
+					if (gap)
+						growForGap(kf.P, n.R_e_i, motion_, dt, inc.dt_s, ++step);
+				},
 				[](uint64_t) {});
 			acc = a1;
 			gyr = g1;

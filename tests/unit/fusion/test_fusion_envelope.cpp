@@ -116,6 +116,21 @@ TEST(Envelope, LeverArmVelocityKeepsPitchHonest)
 	EXPECT_LE(z2 / n, 2.0);
 }
 
+// A 3 s IMU gap (and one of 0.5 s): the filter integrates across it with
+// readings interpolated between the samples on either side, and the ship
+// rolled meanwhile. Without the covariance growing by the ship's recent
+// motion (MotionSpread) the roll came out 0.4 degrees off with a sigma of
+// 0.004: outside 3 sigma in 36 % of samples over 10 seeds.
+TEST(Envelope, ImuGapGrowsTheCovariance)
+{
+	const FusionReplayResult r = run(cell("imu-gaps"));
+	ASSERT_GT(r.series.size(), 2000u);
+	using S = bb::eval::FusionErrorSample;
+	EXPECT_LE(outside3Sigma(r, 10, &S::err_roll_deg, &S::sig_roll_deg), 0.01);
+	EXPECT_LE(outside3Sigma(r, 10, &S::err_pitch_deg, &S::sig_pitch_deg), 0.01);
+	EXPECT_LE(outside3Sigma(r, 10, &S::err_heading_deg, &S::sig_heading_deg), 0.01);
+}
+
 // NMEA 0183's standard line: a 1 Hz epoch of five sentences takes 0.6 s
 // at 4800 Bd. With the fixed 400 ms horizon every fix was late and the
 // filter ran inertial-only, 9 km off after 10 minutes.

@@ -9,6 +9,8 @@
 
 #include "integrate.h"
 
+#include <bb/fusion/motion_spread.h>
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -81,6 +83,25 @@ TEST(Mechanization, StepsTakeTheReadingsAtTheirMiddle)
 		EXPECT_EQ(steps, dt > 0.05 ? 10 : 1);
 		EXPECT_NEAR(rotationAngleBetween(s.R_e_i, s0.R_e_i), 0.5 * dt, 1e-6 + 1e-4 * dt) << dt;
 	}
+}
+
+// Rolling 2 degrees in 12 s: the rate's spread is 2 W / sqrt(2) degrees/s
+// (W = 2 pi / 12 s), and a straight line between the samples on either side
+// of a gap g misses the rate by up to W^2 spread g^2 / 8, never by more than
+// the spread itself.
+TEST(MotionSpread, GapDeviationFollowsTheMotionsCurvature)
+{
+	MotionSpread m;
+	const double W = 2 * M_PI / 12, A = deg2rad(2.0), dt = 0.005;
+	for (int k = 0; k < 200 * 120; k++) {
+		const double t = k * dt;
+		m.add(Eigen::Vector3d::Zero(), Eigen::Vector3d(A * W * std::cos(W * t), 0, 0), dt);
+	}
+	const double spread = A * W / std::sqrt(2.0);
+	EXPECT_NEAR(m.gapRateSigma(1e3)[0], spread, 0.05 * spread);
+	EXPECT_NEAR(m.gapRateSigma(3.0)[0], W * W * spread * 9 / 8, 0.1 * W * W * spread * 9 / 8);
+	EXPECT_LT(m.gapRateSigma(0.5)[0], 0.01 * spread);
+	EXPECT_EQ(m.gapRateSigma(3.0)[1], 0.0); // no motion about y
 }
 
 TEST(ErrorState, AttitudeVarianceGrowsWithGyroNoise)

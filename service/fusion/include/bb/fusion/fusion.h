@@ -20,6 +20,7 @@
 #pragma once
 
 #include <bb/fusion/error_state.h>
+#include <bb/fusion/motion_spread.h>
 #include <bb/fusion/nav_state.h>
 #include <bb/fusion/params.h>
 #include <bb/pose/extrinsics.h>
@@ -119,6 +120,8 @@ private:
 	void resetToGnss(const bb_gnss_fix &f);
 	// gnss_update.cpp, heading_update.cpp
 	void fuseGnss(const bb_gnss_fix &f);
+	// The gyro rate around t_ns and the readings it is the mean of (0: none
+	// near, an IMU gap).
 	Eigen::Vector3d rateAround(uint64_t t_ns, int *n) const;
 	void fuseHeading(const bb_heading &h);
 	double headingSigma(const bb_heading &h) const;
@@ -148,6 +151,7 @@ private:
 	GravityModel gravity_;
 	Eigen::Vector3d last_accel_ = Eigen::Vector3d::Zero(), last_gyro_ = Eigen::Vector3d::Zero();
 	double imu_period_s_ = 0.005; // of the last step without a gap: the per-sample gyro noise
+	MotionSpread motion_;         // what a gap's interpolated readings may miss
 	// The last few gyro readings up to x_.t_ns (time, rate), for the rate
 	// around a measurement's time (rateAround).
 	std::deque<std::pair<uint64_t, Eigen::Vector3d>> recent_gyro_;
