@@ -66,6 +66,16 @@ double outside3Sigma(const FusionReplayResult &r, double from_s, double bb::eval
 	return n ? (double)out / n : 1.0;
 }
 
+// Each attitude axis outside 3 sigma in at most 1 % of the samples from 10 s on.
+void expectHonestAttitude(const FusionReplayResult &r)
+{
+	ASSERT_GT(r.series.size(), 2000u);
+	using S = bb::eval::FusionErrorSample;
+	EXPECT_LE(outside3Sigma(r, 10, &S::err_roll_deg, &S::sig_roll_deg), 0.01);
+	EXPECT_LE(outside3Sigma(r, 10, &S::err_pitch_deg, &S::sig_pitch_deg), 0.01);
+	EXPECT_LE(outside3Sigma(r, 10, &S::err_heading_deg, &S::sig_heading_deg), 0.01);
+}
+
 // The antenna 60 m forward of and 24 m above the IMU, a straight line in
 // calm water: nothing makes roll observable beyond the accelerometers. The
 // position taken from the first fix was not correlated with the attitude
@@ -74,11 +84,7 @@ double outside3Sigma(const FusionReplayResult &r, double from_s, double bb::eval
 TEST(Envelope, LeverArmInventsNoAttitude)
 {
 	const FusionReplayResult r = run(cell("lever-base", kLeverArm));
-	ASSERT_GT(r.series.size(), 2000u);
-	using S = bb::eval::FusionErrorSample;
-	EXPECT_LE(outside3Sigma(r, 10, &S::err_roll_deg, &S::sig_roll_deg), 0.01);
-	EXPECT_LE(outside3Sigma(r, 10, &S::err_pitch_deg, &S::sig_pitch_deg), 0.01);
-	EXPECT_LE(outside3Sigma(r, 10, &S::err_heading_deg, &S::sig_heading_deg), 0.01);
+	expectHonestAttitude(r);
 }
 
 // Rolling 10 degrees in 6 s (10.5 degrees/s at the zero crossing): the
@@ -88,10 +94,7 @@ TEST(Envelope, LeverArmInventsNoAttitude)
 TEST(Envelope, SeawayRollIsHonest)
 {
 	const FusionReplayResult r = run(cell("roll10-6s"));
-	ASSERT_GT(r.series.size(), 2000u);
-	using S = bb::eval::FusionErrorSample;
-	EXPECT_LE(outside3Sigma(r, 10, &S::err_roll_deg, &S::sig_roll_deg), 0.01);
-	EXPECT_LE(outside3Sigma(r, 10, &S::err_pitch_deg, &S::sig_pitch_deg), 0.01);
+	expectHonestAttitude(r);
 }
 
 // IMU set 2 (1e-4 rad/s/rtHz: 1.4e-3 rad/s per sample at 200 Hz) with the
@@ -124,11 +127,7 @@ TEST(Envelope, LeverArmVelocityKeepsPitchHonest)
 TEST(Envelope, ImuGapGrowsTheCovariance)
 {
 	const FusionReplayResult r = run(cell("imu-gaps"));
-	ASSERT_GT(r.series.size(), 2000u);
-	using S = bb::eval::FusionErrorSample;
-	EXPECT_LE(outside3Sigma(r, 10, &S::err_roll_deg, &S::sig_roll_deg), 0.01);
-	EXPECT_LE(outside3Sigma(r, 10, &S::err_pitch_deg, &S::sig_pitch_deg), 0.01);
-	EXPECT_LE(outside3Sigma(r, 10, &S::err_heading_deg, &S::sig_heading_deg), 0.01);
+	expectHonestAttitude(r);
 }
 
 // NMEA 0183's standard line: a 1 Hz epoch of five sentences takes 0.6 s
