@@ -56,15 +56,18 @@ void Fusion::fuseHeading(const bb_heading &h)
 	const MeasurementModel<1> m = headingModel(x_, R_i_b);
 	const double psi_hat = m.h(0);
 
-	// Freeze: the very same reading while the filter's heading moved.
+	// Freeze: the very same reading while the gyros say the ship turned.
+	// (It was the filter's heading that had to move, by 3 sigma of the
+	// sensor: the frozen readings it fused held it back, and a 30 s freeze
+	// in a turn went undetected, 2.4 degrees off: heading-frozen.)
 	if ((float)h.heading_rad == (float)heading_same_rad_) {
 		if (sec(t, heading_same_since_ns_) >= p_.heading_freeze_s &&
-		    std::fabs(wrapPi(psi_hat - heading_at_same_start_rad_)) > std::max(3 * headingSigma(h), deg2rad(0.3)))
+		    std::fabs(yaw_by_gyro_rad_ - heading_at_same_start_rad_) > deg2rad(0.3))
 			heading_frozen_ = true;
 	} else {
 		heading_same_rad_ = h.heading_rad;
 		heading_same_since_ns_ = t;
-		heading_at_same_start_rad_ = psi_hat;
+		heading_at_same_start_rad_ = yaw_by_gyro_rad_;
 		heading_frozen_ = false;
 	}
 	if (heading_frozen_) {

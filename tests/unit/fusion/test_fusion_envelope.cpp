@@ -130,6 +130,17 @@ TEST(Envelope, ImuGapGrowsTheCovariance)
 	expectHonestAttitude(r);
 }
 
+// A heading sensor frozen for 30 s in a turn: the freeze was looked for in
+// the filter's heading, which the frozen readings it fused held back; it
+// went undetected and the heading ended 2.4 degrees off with a sigma of
+// 0.05 (heading outside 3 sigma in 49 % of samples over 10 seeds).
+TEST(Envelope, HeadingFrozenInATurnIsDetected)
+{
+	const FusionReplayResult r = run(cell("heading-frozen"));
+	EXPECT_GT(r.status.heading.frozen, 200u);
+	expectHonestAttitude(r);
+}
+
 // NMEA 0183's standard line: a 1 Hz epoch of five sentences takes 0.6 s
 // at 4800 Bd. With the fixed 400 ms horizon every fix was late and the
 // filter ran inertial-only, 9 km off after 10 minutes.
