@@ -143,7 +143,7 @@ bool Fusion::tryAlign(const bb_imu_sample &s)
 	return true;
 }
 
-void Fusion::resetToGnss(const bb_gnss_fix &f)
+void Fusion::resetToGnss(const bb_gnss_fix &f, const Eigen::Vector3d &disagreement_n_m)
 {
 	const double h = std::isnan(ellipsoidHeight(f)) ? 0.0 : ellipsoidHeight(f);
 	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(f.lat_deg, f.lon_deg);
@@ -171,6 +171,20 @@ void Fusion::resetToGnss(const bb_gnss_fix &f)
 	P.block<3, 3>(kGnssErr, kGnssErr) = Pb;
 	P.block<3, 3>(kPos, kGnssErr) = -Pb;
 	P.block<3, 3>(kGnssErr, kPos) = -Pb;
+	// The receiver and the inertial solution disagreed by d for longer than
+	// the reset timeout, and nothing says which was right: a jump the
+	// receiver keeps (a multipath or spoofed offset) looks the same as a
+	// drift of ours. So the reset position is as uncertain as d, in the
+	// GNSS error state (decaying with its correlation time as the fixes
+	// go on agreeing with the inertial motion). Reset to the receiver's
+	// own sigma, a 60 m jump was shown for 10 s with 1 m of sigma (position
+	// NEES 325: gnss-jump), and the return from it was rejected in turn.
+	const Eigen::Vector3d d_e = R_e_n * disagreement_n_m;
+	const Eigen::Matrix3d D = d_e * d_e.transpose();
+	P.block<3, 3>(kGnssErr, kGnssErr) += D;
+	P.block<3, 3>(kPos, kPos) += D;
+	P.block<3, 3>(kPos, kGnssErr) -= D;
+	P.block<3, 3>(kGnssErr, kPos) -= D;
 	correlatePositionWithAttitude(P, gnssPositionModel(x_, l_i_sa_, gnss_err_e_m_).H.block<3, 3>(0, kAtt));
 	status_.gnss_resets++;
 }

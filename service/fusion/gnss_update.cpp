@@ -71,7 +71,7 @@ void Fusion::fuseGnss(const bb_gnss_fix &f)
 		if (gnss_rejected_since_ns_ == 0)
 			gnss_rejected_since_ns_ = t;
 		else if (sec(t, gnss_rejected_since_ns_) >= p_.gnss_reset_after_s) {
-			resetToGnss(f);
+			resetToGnss(f, has_h ? y_n : Eigen::Vector3d(y_n.x(), y_n.y(), 0.0));
 			gnss_rejected_since_ns_ = 0;
 			last_gnss_fused_ns_ = t;
 		}

@@ -141,6 +141,30 @@ TEST(Envelope, HeadingFrozenInATurnIsDetected)
 	expectHonestAttitude(r);
 }
 
+// The receiver jumps 60 m east for 20 s: rejected for 10 s, then the filter
+// resets to it. It used to reset with the receiver's own 1 m sigma, 56 m off
+// (position NEES 325 over 10 seeds); the reset position is now as uncertain
+// as the disagreement. Still not honest afterwards (docs/FUSION.md, 6a): the
+// GNSS error state is Gauss-Markov, a held jump is not, and its sigma
+// shrinks to 3.6 m within 8 s while the error stays 56 m.
+TEST(Envelope, ResetToAJumpedReceiverIsUncertain)
+{
+	const FusionReplayResult r = run(cell("gnss-jump"));
+	EXPECT_GE(r.status.gnss_resets, 1u);
+	double sig_e_max = 0, nees = 0;
+	size_t n = 0;
+	for (const auto &x : r.series)
+		if (x.t_s >= 100 && x.t_s < 160) {
+			if (x.t_s < 121)
+				sig_e_max = std::max(sig_e_max, x.sig_e_m);
+			nees += x.nees_pos;
+			n++;
+		}
+	ASSERT_GT(n, 500u);
+	EXPECT_GE(sig_e_max, 6.0);
+	EXPECT_LE(nees / n, 150.0);
+}
+
 // NMEA 0183's standard line: a 1 Hz epoch of five sentences takes 0.6 s
 // at 4800 Bd. With the fixed 400 ms horizon every fix was late and the
 // filter ran inertial-only, 9 km off after 10 minutes.

@@ -117,7 +117,7 @@ private:
 	void fuseDue(uint64_t t_ns);
 	// alignment.cpp
 	bool tryAlign(const bb_imu_sample &s);
-	void resetToGnss(const bb_gnss_fix &f);
+	void resetToGnss(const bb_gnss_fix &f, const Eigen::Vector3d &disagreement_n_m);
 	// gnss_update.cpp, heading_update.cpp
 	void fuseGnss(const bb_gnss_fix &f);
 	// The gyro rate around t_ns and the readings it is the mean of (0: none
