@@ -36,8 +36,8 @@ update-golden: build
 	git diff --stat -- tests/replay/golden tests/data/nmea-gpsd
 
 # The fusion filter over its operating envelope (docs/FUSION.md, 6a): every
-# cell of config/scenarios/envelope/cells.yaml over 10 seeds, the table
-# written into docs/FUSION.md (about 10 minutes on 2 cores). Review the
+# cell of config/scenarios/envelope/cells.yaml over 30 seeds, the table
+# written into docs/FUSION.md (about 13 minutes on 2 cores). Review the
 # diff; commit it with the machine and date it names.
 envelope: build
 	build/bin/bridgebox envelope config/scenarios/envelope/cells.yaml --update docs/FUSION.md

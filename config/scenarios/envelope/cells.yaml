@@ -6,7 +6,11 @@
 #   bridgebox envelope config/scenarios/envelope/cells.yaml --print-scenario roll10-12s > c.yaml
 #   bridgebox sim c.yaml --out c.mcap --no-frames && bridgebox replay c.mcap --report r/
 base: base.yaml
-seeds: 10
+# 30: the receiver's error is correlated over 60 s, so 10 runs of 240 s hold
+# about 40 independent samples of the down axis, and one seed whose receiver
+# sat 2.8 sigma off for two minutes put every set-1 cell over the 1 % line
+# (1.6 %); over 30 seeds the same filter shows 0.9 %.
+seeds: 30
 settle_s: 60
 
 cells:
