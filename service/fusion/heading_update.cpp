@@ -60,14 +60,21 @@ void Fusion::fuseHeading(const bb_heading &h)
 	// (It was the filter's heading that had to move, by 3 sigma of the
 	// sensor: the frozen readings it fused held it back, and a 30 s freeze
 	// in a turn went undetected, 2.4 degrees off: heading-frozen.)
+	// Five equal readings in a row are enough when the sensor is fast: a
+	// compass with 1 degree of noise and 0.1 degree of resolution repeats a
+	// reading once in 35 (5 in a row: once in 1.5 million), and at 10 Hz
+	// waiting the full freeze_s let 2 s of frozen readings pull the heading
+	// 0.3 degrees (heading-frozen, 1.3 % outside 3 sigma).
 	if ((float)h.heading_rad == (float)heading_same_rad_) {
-		if (sec(t, heading_same_since_ns_) >= p_.heading_freeze_s &&
+		heading_same_count_++;
+		if ((sec(t, heading_same_since_ns_) >= p_.heading_freeze_s || heading_same_count_ >= 4) &&
 		    std::fabs(yaw_by_gyro_rad_ - heading_at_same_start_rad_) > deg2rad(0.3))
 			heading_frozen_ = true;
 	} else {
 		heading_same_rad_ = h.heading_rad;
 		heading_same_since_ns_ = t;
 		heading_at_same_start_rad_ = yaw_by_gyro_rad_;
+		heading_same_count_ = 0;
 		heading_frozen_ = false;
 	}
 	if (heading_frozen_) {

@@ -133,7 +133,8 @@ TEST(Envelope, ImuGapGrowsTheCovariance)
 // A heading sensor frozen for 30 s in a turn: the freeze was looked for in
 // the filter's heading, which the frozen readings it fused held back; it
 // went undetected and the heading ended 2.4 degrees off with a sigma of
-// 0.05 (heading outside 3 sigma in 49 % of samples over 10 seeds).
+// 0.05 (heading outside 3 sigma in 49 % of samples over 10 seeds); then,
+// waiting the full 2 s of freeze_s at 10 Hz, 1.3 % over 30 seeds.
 TEST(Envelope, HeadingFrozenInATurnIsDetected)
 {
 	const FusionReplayResult r = run(cell("heading-frozen"));

@@ -185,6 +185,7 @@ private:
 	uint64_t gnss_same_since_ns_ = 0, heading_same_since_ns_ = 0;
 	double gnss_same_lat_ = 0, gnss_same_lon_ = 0, heading_same_rad_ = -1;
 	double heading_at_same_start_rad_ = 0;
+	int heading_same_count_ = 0; // readings equal to heading_same_rad_ after the first
 	// The heading turned by the gyros alone since alignment (no updates in
 	// it): what the ship did while a sensor repeats itself.
 	double yaw_by_gyro_rad_ = 0;
