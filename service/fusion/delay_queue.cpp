@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 namespace bb::fusion {
 
@@ -102,13 +103,15 @@ void Fusion::processImu(const bb_imu_sample &s)
 		imu_period_s_ = dt;
 	}
 	const Eigen::Vector3d v0 = x_.v_e_ei_m_s;
-	int step = 0;
+	std::optional<GapGrowth> growth; // only across a gap: not per sample
+	if (gap)
+		growth.emplace(motion_, dt);
 	integrate(
 		x_, gravity_, p_.imu_gap_s, last_accel_, last_gyro_, accel, gyro, s.hdr.t_meas_ns,
 		[&](const NavState &x, const ImuIncrement &inc) {
 			kf_.predict(x, inc, p_.noise);
-			if (gap)
-				growForGap(kf_.P, x.R_e_i, motion_, dt, inc.dt_s, ++step);
+			if (growth)
+				growth->step(kf_.P, x.R_e_i, inc.dt_s);
 		},
 		[this](uint64_t t) { fuseDue(t); });
 	if (!gap)

@@ -12,6 +12,8 @@
 
 #include <Eigen/Core>
 
+#include <optional>
+
 static_assert(bb::fusion::kAtt == bb::pose::kPoseAtt && bb::fusion::kVel == bb::pose::kPoseVel &&
 		      bb::fusion::kPos == bb::pose::kPosePos,
 	      "the pose covariance is the top-left 9x9 block of the filter's");
@@ -63,13 +65,15 @@ PoseEstimate Fusion::poseAt(uint64_t t_ns) const
 			const Eigen::Vector3d a1 = vec(k.accel_m_s2), g1 = vec(k.gyro_rad_s);
 			const double dt = sec(k.hdr.t_meas_ns, s.t_ns);
 			const bool gap = dt > p_.imu_gap_s;
-			int step = 0;
+			std::optional<GapGrowth> growth; // only across a gap: not per sample
+			if (gap)
+				growth.emplace(motion_, dt);
 			integrate(
 				s, grav, p_.imu_gap_s, acc, gyr, a1, g1, k.hdr.t_meas_ns,
 				[&](const NavState &n, const ImuIncrement &inc) {
 					kf.predict(n, inc, p_.noise);
-					if (gap)
-						growForGap(kf.P, n.R_e_i, motion_, dt, inc.dt_s, ++step);
+					if (growth)
+						growth->step(kf.P, n.R_e_i, inc.dt_s);
 				},
 				[](uint64_t) {});
 			acc = a1;

@@ -87,18 +87,30 @@ private:
 	Eigen::Vector3d mean_dg_ = Eigen::Vector3d::Zero(), var_dg_ = Eigen::Vector3d::Zero();
 };
 
-// After step k (1, 2, ...) of dt_s across a gap of gap_s: the attitude and
-// velocity errors of the interpolated readings grow linearly with the time
-// since the gap began (the rate is off by about the same amount throughout,
-// not by fresh white noise each step), so step k adds (2k - 1) dt^2 times
-// the deviation's variance: k^2 dt^2 in all after k steps.
-inline void growForGap(Covariance &P, const Eigen::Matrix3d &R_e_i, const MotionSpread &m, double gap_s, double dt_s,
-		       int k)
+// The growth of one gap, worked out once when it is found: after step k
+// (1, 2, ...) of dt_s the attitude and velocity errors of the interpolated
+// readings grow linearly with the time since the gap began (the rate is off
+// by about the same amount throughout, not by fresh white noise each step),
+// so step k adds (2k - 1) dt^2 times the deviation's variance: k^2 dt^2 in
+// all after k steps.
+class GapGrowth
 {
-	const double f = (2.0 * k - 1.0) * dt_s * dt_s;
-	const Eigen::Vector3d vg = m.gapRateSigma(gap_s).cwiseAbs2(), va = m.gapAccelSigma(gap_s).cwiseAbs2();
-	P.block<3, 3>(kAtt, kAtt) += f * R_e_i * vg.asDiagonal() * R_e_i.transpose();
-	P.block<3, 3>(kVel, kVel) += f * va.asDiagonal();
-}
+public:
+	GapGrowth(const MotionSpread &m, double gap_s)
+		: rate_var_(m.gapRateSigma(gap_s).cwiseAbs2()), accel_var_(m.gapAccelSigma(gap_s).cwiseAbs2())
+	{
+	}
+
+	void step(Covariance &P, const Eigen::Matrix3d &R_e_i, double dt_s)
+	{
+		const double f = (2.0 * ++k_ - 1.0) * dt_s * dt_s;
+		P.block<3, 3>(kAtt, kAtt) += f * R_e_i * rate_var_.asDiagonal() * R_e_i.transpose();
+		P.block<3, 3>(kVel, kVel) += f * accel_var_.asDiagonal();
+	}
+
+private:
+	Eigen::Vector3d rate_var_, accel_var_;
+	int k_ = 0;
+};
 
 } // namespace bb::fusion
