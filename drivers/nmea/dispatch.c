@@ -16,10 +16,11 @@ static const char talkers[][3] = {
 	"II", "IN",                               /* integrated instrumentation / navigation */
 	"AI", "AB",                               /* AIS */
 	"VW", "TI",                               /* speed log (VHW), rate-of-turn indicator (ROT) */
+	"AP",                                     /* autopilot (pypilot: HDM, ROT, XDR attitude) */
 };
 
 struct nmea_decoder {
-	char formatter[4];
+	char formatter[6];   /* the formatter; for a proprietary sentence the whole address */
 	uint8_t type;        /* enum bb_nmea_type */
 	uint8_t min_fields;  /* data fields, address excluded */
 	int (*decode)(const struct nmea_fields *f, struct bb_nmea_message *m);
@@ -31,6 +32,7 @@ struct nmea_decoder {
 	{ return bb_nmea__##name(f, &m->name); }
 ADAPT(gga) ADAPT(rmc) ADAPT(gll) ADAPT(vtg) ADAPT(gsa) ADAPT(gst) ADAPT(gns)
 ADAPT(zda) ADAPT(hdt) ADAPT(hdg) ADAPT(hdm) ADAPT(ths) ADAPT(rot) ADAPT(vhw)
+ADAPT(xdr) ADAPT(pashr) ADAPT(phtro)
 
 #define DECODER(name, NAME) { #NAME, BB_NMEA_##NAME, NMEA_MIN_##NAME, dec_##name }
 
@@ -39,8 +41,14 @@ static const struct nmea_decoder decoders[] = {
 	DECODER(gga, GGA), DECODER(rmc, RMC), DECODER(gll, GLL), DECODER(vtg, VTG),
 	DECODER(gsa, GSA), DECODER(gst, GST), DECODER(gns, GNS), DECODER(zda, ZDA),
 	DECODER(hdt, HDT), DECODER(hdg, HDG), DECODER(hdm, HDM), DECODER(ths, THS),
-	DECODER(rot, ROT), DECODER(vhw, VHW),
+	DECODER(rot, ROT), DECODER(vhw, VHW), DECODER(xdr, XDR),
+	DECODER(pashr, PASHR), DECODER(phtro, PHTRO), /* proprietary: 'P' + 4 */
 };
+
+static bool proprietary(const struct nmea_decoder *d)
+{
+	return d->formatter[0] == 'P' && d->formatter[4] != '\0';
+}
 
 static const char *const reject_names[BB_NMEA_REJ_COUNT] = {
 	[BB_NMEA_OK] = "ok",
@@ -78,12 +86,26 @@ static int reject(struct bb_nmea_message *out, enum bb_nmea_reject reason, int e
 	return err;
 }
 
+static int run(const struct nmea_decoder *d, const struct nmea_fields *f, struct bb_nmea_message *out)
+{
+	int ret;
+
+	if (f->n - 1 < d->min_fields)
+		return reject(out, BB_NMEA_REJ_MALFORMED, -EPROTO);
+	ret = d->decode(f, out);
+	if (ret == -ERANGE)
+		return reject(out, BB_NMEA_REJ_OUT_OF_RANGE, ret);
+	if (ret < 0)
+		return reject(out, BB_NMEA_REJ_MALFORMED, ret);
+	out->type = (enum bb_nmea_type)d->type;
+	return 0;
+}
+
 int bb_nmea_parse(const char *s, size_t len, struct bb_nmea_message *out)
 {
 	struct nmea_fields f;
 	const char *a;
 	size_t i;
-	int ret;
 
 	if (!s || !out)
 		return -EINVAL;
@@ -92,6 +114,9 @@ int bb_nmea_parse(const char *s, size_t len, struct bb_nmea_message *out)
 	a = f.p[0];
 	if (f.len[0] >= 1 && a[0] == 'P') {
 		out->talker[0] = 'P';
+		for (i = 0; f.len[0] == 5 && i < sizeof(decoders) / sizeof(decoders[0]); i++)
+			if (proprietary(&decoders[i]) && memcmp(a, decoders[i].formatter, 5) == 0)
+				return run(&decoders[i], &f, out);
 		return reject(out, BB_NMEA_REJ_PROPRIETARY, -ENOMSG);
 	}
 	if (f.len[0] != 5)
@@ -106,17 +131,9 @@ int bb_nmea_parse(const char *s, size_t len, struct bb_nmea_message *out)
 	for (i = 0; i < sizeof(decoders) / sizeof(decoders[0]); i++) {
 		const struct nmea_decoder *d = &decoders[i];
 
-		if (memcmp(a + 2, d->formatter, 3) != 0)
+		if (proprietary(d) || memcmp(a + 2, d->formatter, 3) != 0)
 			continue;
-		if (f.n - 1 < d->min_fields)
-			return reject(out, BB_NMEA_REJ_MALFORMED, -EPROTO);
-		ret = d->decode(&f, out);
-		if (ret == -ERANGE)
-			return reject(out, BB_NMEA_REJ_OUT_OF_RANGE, ret);
-		if (ret < 0)
-			return reject(out, BB_NMEA_REJ_MALFORMED, ret);
-		out->type = (enum bb_nmea_type)d->type;
-		return 0;
+		return run(d, &f, out);
 	}
 	return reject(out, BB_NMEA_REJ_UNKNOWN_SENTENCE, -ENOMSG);
 }
@@ -178,3 +195,22 @@ PARSER(hdm, HDM)
 PARSER(ths, THS)
 PARSER(rot, ROT)
 PARSER(vhw, VHW)
+PARSER(xdr, XDR)
+
+/* Proprietary entry points: the address is the whole formatter. */
+#define PROPRIETARY_PARSER(name, NAME)                                                \
+	int bb_nmea_parse_##name(const char *s, size_t len, struct bb_nmea_##name *out) \
+	{                                                                             \
+		struct nmea_fields f;                                                 \
+		if (!s || !out)                                                       \
+			return -EINVAL;                                               \
+		bb_nmea__split(s, len, &f);                                           \
+		if (f.n < 1 || f.len[0] != 5 || memcmp(f.p[0], #NAME, 5) != 0)        \
+			return -ENOMSG;                                               \
+		if (f.n - 1 < NMEA_MIN_##NAME)                                        \
+			return -EPROTO;                                               \
+		return bb_nmea__##name(&f, out);                                      \
+	}
+
+PROPRIETARY_PARSER(pashr, PASHR)
+PROPRIETARY_PARSER(phtro, PHTRO)

@@ -126,6 +126,29 @@ static void put_tag(struct out *o, const struct bb_nmea_tag_block *t)
 	put(o, "}");
 }
 
+static void put_xdr(struct out *o, const struct bb_nmea_xdr *x)
+{
+	int i;
+
+	put(o, ",\"transducers\":[");
+	for (i = 0; i < x->n; i++) {
+		const struct bb_nmea_xdr_measurement *m = &x->m[i];
+
+		put(o, "%s{\"name\":", i ? "," : "");
+		put_qs(o, m->name);
+		if (m->type)
+			put_str(o, "type", (const char[2]){m->type, '\0'});
+		if (m->unit)
+			put_str(o, "unit", (const char[2]){m->unit, '\0'});
+		if (isnan(m->value))
+			put(o, ",\"value\":null");
+		else
+			put(o, ",\"value\":%.3f", m->value);
+		put(o, "}");
+	}
+	put(o, "]");
+}
+
 static void put_message(struct out *o, const struct bb_nmea_message *m)
 {
 	int i;
@@ -251,6 +274,25 @@ static void put_message(struct out *o, const struct bb_nmea_message *m)
 		NUM(o, "heading_true_deg", m->vhw.heading_true_deg);
 		NUM(o, "heading_mag_deg", m->vhw.heading_mag_deg);
 		NUM(o, "stw_m_s", m->vhw.stw_m_s);
+		break;
+	case BB_NMEA_XDR:
+		put_xdr(o, &m->xdr);
+		break;
+	case BB_NMEA_PASHR:
+		put_time(o, m->pashr.time_ns);
+		NUM(o, "heading_true_deg", m->pashr.heading_true_deg);
+		NUM(o, "roll_deg", m->pashr.roll_deg);
+		NUM(o, "pitch_deg", m->pashr.pitch_deg);
+		NUM(o, "heave_m", m->pashr.heave_m);
+		NUM(o, "sigma_roll_deg", m->pashr.sigma_roll_deg);
+		NUM(o, "sigma_pitch_deg", m->pashr.sigma_pitch_deg);
+		NUM(o, "sigma_heading_deg", m->pashr.sigma_heading_deg);
+		put_int(o, "aiding", m->pashr.aiding, m->pashr.aiding >= 0);
+		put_int(o, "imu_status", m->pashr.imu_status, m->pashr.imu_status >= 0);
+		break;
+	case BB_NMEA_PHTRO:
+		NUM(o, "pitch_deg", m->phtro.pitch_deg);
+		NUM(o, "roll_deg", m->phtro.roll_deg);
 		break;
 	default:
 		break;

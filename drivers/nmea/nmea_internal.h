@@ -84,6 +84,9 @@ int bb_nmea__hdm(const struct nmea_fields *f, struct bb_nmea_hdm *out);
 int bb_nmea__ths(const struct nmea_fields *f, struct bb_nmea_ths *out);
 int bb_nmea__rot(const struct nmea_fields *f, struct bb_nmea_rot *out);
 int bb_nmea__vhw(const struct nmea_fields *f, struct bb_nmea_vhw *out);
+int bb_nmea__xdr(const struct nmea_fields *f, struct bb_nmea_xdr *out);
+int bb_nmea__pashr(const struct nmea_fields *f, struct bb_nmea_pashr *out);
+int bb_nmea__phtro(const struct nmea_fields *f, struct bb_nmea_phtro *out);
 
 /* Minimum data fields per formatter (the oldest layout supported). */
 #define NMEA_MIN_GGA 14
@@ -100,6 +103,9 @@ int bb_nmea__vhw(const struct nmea_fields *f, struct bb_nmea_vhw *out);
 #define NMEA_MIN_THS 2
 #define NMEA_MIN_ROT 2
 #define NMEA_MIN_VHW 8
+#define NMEA_MIN_XDR 4
+#define NMEA_MIN_PASHR 5
+#define NMEA_MIN_PHTRO 4
 
 #define NMEA_KN_TO_M_S (1852.0 / 3600.0)
 #define NMEA_KMH_TO_M_S (1.0 / 3.6)

@@ -160,6 +160,10 @@ int bb_nmea_heading_from(const struct bb_nmea_message *m, uint64_t t_rx_ns, uint
 		deg = m->ths.heading_deg;   /* NAN when the mode says void */
 		out->reference = BB_HEADING_TRUE;
 		break;
+	case BB_NMEA_PASHR:
+		deg = m->pashr.heading_true_deg; /* often empty on a unit without GNSS heading */
+		out->reference = BB_HEADING_TRUE;
+		break;
 	case BB_NMEA_HDM:
 		deg = m->hdm.heading_deg;
 		out->reference = BB_HEADING_MAGNETIC;
@@ -207,6 +211,65 @@ int bb_nmea_rate_of_turn_from(const struct bb_nmea_message *m, uint64_t t_rx_ns,
 	stamp(&out->hdr, t_rx_ns, latency_ns);
 	out->rot_rad_s = isnan(m->rot.rot_deg_min) ? NAN : (float)(m->rot.rot_deg_min * DEG2RAD / 60.0);
 	if (m->rot.valid)
+		out->hdr.flags |= BB_SAMPLE_VALID;
+	return 0;
+}
+
+static float rad_or_nan(float deg)
+{
+	return isnan(deg) ? NAN : (float)(deg * DEG2RAD);
+}
+
+/* XDR transducer names for pitch and roll (pypilot, Airmar): angular, degrees. */
+static bool xdr_is(const struct bb_nmea_xdr_measurement *x, const char *name)
+{
+	return x->type == 'A' && x->unit == 'D' && strcmp(x->name, name) == 0;
+}
+
+int bb_nmea_attitude_from(const struct bb_nmea_message *m, uint64_t t_rx_ns, uint64_t latency_ns,
+			  struct bb_attitude *out)
+{
+	int i;
+
+	if (!m || !out)
+		return -EINVAL;
+	memset(out, 0, sizeof(*out));
+	out->roll_rad = out->pitch_rad = out->heave_m = NAN;
+	out->sigma_roll_rad = out->sigma_pitch_rad = NAN;
+	out->aiding = out->imu_status = BB_ATTITUDE_FLAG_UNKNOWN;
+	switch (m->type) {
+	case BB_NMEA_PASHR:
+		out->roll_rad = rad_or_nan(m->pashr.roll_deg);
+		out->pitch_rad = rad_or_nan(m->pashr.pitch_deg);
+		out->heave_m = m->pashr.heave_m;
+		out->sigma_roll_rad = rad_or_nan(m->pashr.sigma_roll_deg);
+		out->sigma_pitch_rad = rad_or_nan(m->pashr.sigma_pitch_deg);
+		if (m->pashr.aiding >= 0)
+			out->aiding = (uint8_t)m->pashr.aiding;
+		if (m->pashr.imu_status >= 0)
+			out->imu_status = (uint8_t)m->pashr.imu_status;
+		break;
+	case BB_NMEA_PHTRO:
+		out->roll_rad = rad_or_nan(m->phtro.roll_deg);
+		out->pitch_rad = rad_or_nan(m->phtro.pitch_deg);
+		break;
+	case BB_NMEA_XDR:
+		for (i = 0; i < m->xdr.n; i++) {
+			const struct bb_nmea_xdr_measurement *x = &m->xdr.m[i];
+
+			if (xdr_is(x, "PTCH") || xdr_is(x, "PITCH"))
+				out->pitch_rad = rad_or_nan(x->value);
+			else if (xdr_is(x, "ROLL"))
+				out->roll_rad = rad_or_nan(x->value);
+		}
+		if (isnan(out->roll_rad) && isnan(out->pitch_rad))
+			return -ENOMSG; /* temperatures, pressures: not ours */
+		break;
+	default:
+		return -ENOMSG;
+	}
+	stamp(&out->hdr, t_rx_ns, latency_ns);
+	if (!isnan(out->roll_rad) || !isnan(out->pitch_rad))
 		out->hdr.flags |= BB_SAMPLE_VALID;
 	return 0;
 }

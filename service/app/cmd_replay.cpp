@@ -93,6 +93,8 @@ void printInputSummary(const mcap::Reader &reader, const ingest::RecordingRouter
 			std::printf("  %llu speeds through water\n", (unsigned long long)d.waterSpeeds());
 		if (d.ratesOfTurn() > 0)
 			std::printf("  %llu rates of turn\n", (unsigned long long)d.ratesOfTurn());
+		if (d.attitudes() > 0)
+			std::printf("  %llu roll/pitch readings\n", (unsigned long long)d.attitudes());
 		std::printf("  rejected: %llu bad checksum, %llu too long, %llu bad characters, %llu truncated, "
 			    "%llu bad tag block; %llu unknown talker, %llu proprietary, %llu unknown sentence, "
 			    "%llu malformed, %llu out of range; %llu bytes between sentences\n",
@@ -308,6 +310,12 @@ int cmdReplay(int argc, char **argv)
 			    (unsigned long long)st.water.received, (unsigned long long)st.water.fused,
 			    (unsigned long long)st.water.rejected, (unsigned long long)st.water.invalid,
 			    p.fusion().current().x(), p.fusion().current().y());
+	if (st.attitude.received > 0)
+		std::printf("motion sensor: %llu roll/pitch readings (%llu fused, %llu rejected, %llu invalid, %llu "
+			    "between fused ones)\n",
+			    (unsigned long long)st.attitude.received, (unsigned long long)st.attitude.fused,
+			    (unsigned long long)st.attitude.rejected, (unsigned long long)st.attitude.invalid,
+			    (unsigned long long)st.attitude_skipped);
 	std::printf("targets: %llu AIS reports\n", (unsigned long long)p.stats().ais_reports);
 	mcap::printDamage(stdout, reader);
 

@@ -33,6 +33,7 @@ void bindFusionImuNoise(Binder &b, FusionImuNoise &c);
 void bindFusionGnss(Binder &b, FusionGnss &c);
 void bindFusionHeading(Binder &b, FusionHeading &c);
 void bindFusionWater(Binder &b, FusionWater &c);
+void bindFusionAttitude(Binder &b, FusionAttitude &c);
 void bindDeviationEntry(Binder &b, DeviationEntry &c);
 
 void bindOutputs(Binder &b, OutputsConfig &c);

@@ -95,6 +95,7 @@ FusionGnss::FusionGnss() { fillDefaults(*this, cfg::bindFusionGnss); }
 DeviationEntry::DeviationEntry() { fillDefaults(*this, cfg::bindDeviationEntry); }
 FusionHeading::FusionHeading() { fillDefaults(*this, cfg::bindFusionHeading); }
 FusionWater::FusionWater() { fillDefaults(*this, cfg::bindFusionWater); }
+FusionAttitude::FusionAttitude() { fillDefaults(*this, cfg::bindFusionAttitude); }
 FusionConfig::FusionConfig() { fillDefaults(*this, cfg::bindFusion); }
 Config::Config() { fillDefaults(*this, cfg::bindConfig); }
 

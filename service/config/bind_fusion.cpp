@@ -94,6 +94,27 @@ void bindFusionWater(Binder &b, FusionWater &c)
 		.doc("Random walk of the current (0.005: 0.3 m/s in an hour, a tidal stream's change).");
 }
 
+void bindFusionAttitude(Binder &b, FusionAttitude &c)
+{
+	b.key("sigma_deg", c.sigma_deg).def(0.2).range(0.001, 10).unit("deg")
+		.doc("1-sigma of a motion sensor's roll and pitch (PASHR, XDR, PHTRO) for ports without their own "
+		     "attitude_sigma_deg: its error, which is slow (the sensor is a filter itself), plus its timing "
+		     "error times the roll rate.");
+	b.key("gate_sigma", c.gate_sigma).def(5.0).range(1, 100)
+		.doc("Innovation gate of roll and pitch in standard deviations.");
+	b.key("interval_s", c.interval_s).def(1.0).range(0, 60).unit("s")
+		.doc("With an IMU, fuse at most one roll/pitch reading per interval: a motion sensor's errors are "
+		     "correlated over seconds, and fusing each of its 25 readings a second as independent would "
+		     "make the filter believe it 25 times too much.");
+	b.key("correlation_s", c.correlation_s).def(60).range(0, 3600).unit("s")
+		.doc("How long the motion sensor's error lasts (its own levelling's time constant: 30-120 s for an MRU "
+		     "or INS). Each fused reading counts as correlation_s / interval_s readings' worth less, so that "
+		     "the filter does not average away an error that does not average; 0: its errors are white.");
+	b.key("timeout_s", c.timeout_s).def(0.5).range(0.02, 10).unit("s")
+		.doc("Without an IMU, roll and pitch come from the motion sensor while its last reading is younger than "
+		     "this; older, they are zero with imu_less_tilt_sigma_deg.");
+}
+
 void bindFusion(Binder &b, FusionConfig &c)
 {
 	b.key("delay_horizon_ms", c.delay_horizon_ms).def(400).range(0, 5000).unit("ms")
@@ -104,11 +125,13 @@ void bindFusion(Binder &b, FusionConfig &c)
 		.doc("The most the horizon grows to: a measurement that arrives later than this after its time of "
 		     "validity is counted late and not fused (GNSS LATE), and the pose history keeps this plus 2 s.");
 	b.key("imu_less_tilt_sigma_deg", c.imu_less_tilt_sigma_deg).def(2.0).range(0, 45).unit("deg")
-		.doc("Roll/pitch 1-sigma reported without an IMU (roll and pitch are then taken as zero).");
+		.doc("Roll/pitch 1-sigma reported without an IMU or a motion sensor (roll and pitch are then taken as zero).");
 	b.section("imu", c.imu, bindFusionImuNoise).doc("IMU noise model.");
 	b.section("gnss", c.gnss, bindFusionGnss).doc("GNSS measurements.");
 	b.section("heading", c.heading, bindFusionHeading).doc("Heading measurements.");
 	b.section("water", c.water, bindFusionWater).doc("Speed through water (VHW) and the water current.");
+	b.section("attitude", c.attitude, bindFusionAttitude)
+		.doc("Roll and pitch from the ship's motion sensor (MRU, INS, autopilot): PASHR, XDR, PHTRO.");
 }
 
 } // namespace bb::cfg

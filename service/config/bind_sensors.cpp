@@ -18,13 +18,24 @@ void bindSerialPort(Binder &b, SerialPortConfig &c)
 	b.key("stop_bits", c.stop_bits).def(1).oneOf({1, 2}).doc("Stop bits per character.");
 	b.key("role", c.role).def(InputRole::kGnss)
 		.doc("What the port carries: gnss (position, velocity, time), heading (gyro or satellite compass), ais "
-		     "(VDM/VDO), log (speed log: VHW), mixed (a multiplexer; each sentence goes to the decoder of its type).");
+		     "(VDM/VDO), log (speed log: VHW), mru (motion reference unit or INS: PASHR, XDR pitch/roll, PHTRO), "
+		     "mixed (a multiplexer; each sentence goes to the decoder of its type).");
 	b.key("latency_ms", c.latency_ms).def(110).range(0, 2000).unit("ms")
 		.doc("Measurement latency of the talker, subtracted from the receive time of each sentence "
 		     "(t_meas = t_rx - latency). Measure it against PPS.");
 	b.key("heading_sigma_deg", c.heading_sigma_deg).def(0).range(0, 30).unit("deg")
 		.doc("1-sigma noise of the heading this port carries (gyro compass 0.1-0.5, satellite compass 0.1-0.3, "
 		     "magnetic compass 1-3); 0 takes fusion.heading.sigma_deg.");
+	b.key("attitude_sigma_deg", c.attitude_sigma_deg).def(0).range(0, 10).unit("deg")
+		.doc("1-sigma of the roll and pitch this port carries (an MRU 0.02-0.05, an autopilot's or a "
+		     "MEMS AHRS's 0.5-1), including what its latency's error adds in a seaway; 0 takes "
+		     "fusion.attitude.sigma_deg. A sensor that sends its own sigma (PASHR) is never trusted more than it says.");
+	b.key("roll_positive", c.roll_positive).def(RollPositive::kStarboardDown)
+		.doc("Which way this port's roll is positive (PASHR, XDR ROLL, PHTRO are read by their definitions, "
+		     "starboard down; set port_down for a unit that sends the other sign).");
+	b.key("pitch_positive", c.pitch_positive).def(PitchPositive::kBowUp)
+		.doc("Which way this port's pitch is positive.");
+	b.key("heave_positive", c.heave_positive).def(HeavePositive::kUp).doc("Which way this port's heave is positive.");
 	b.key("max_sentence_length", c.max_sentence_length).def(82).range(82, 1024).unit("characters")
 		.doc("Longest accepted sentence, from $ or ! to LF. NMEA 0183 allows 82; raise it for receivers "
 		     "that send longer (proprietary) sentences.");

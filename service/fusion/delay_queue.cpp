@@ -174,8 +174,10 @@ void Fusion::fuseDue(uint64_t t_ns)
 			fuseHeading(pd.heading);
 		else if (pd.kind == Pending::kWater)
 			fuseWaterSpeed(pd.water);
-		else
+		else if (pd.kind == Pending::kRot)
 			fuseRateOfTurn(pd.rot);
+		else
+			fuseAttitude(pd.attitude);
 	}
 }
 

@@ -5,6 +5,8 @@
 
 #include "fusion_util.h"
 
+#include <bb/core/frames.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -76,7 +78,7 @@ void Fusion::addGnss(const bb_gnss_fix &f)
 	}
 	last_fix_ = f;
 	have_fix_ = true;
-	queueMeasurement(f.hdr.t_meas_ns, Pending{Pending::kGnss, f, {}, {}, {}}, status_.gnss);
+	queueMeasurement(f.hdr.t_meas_ns, Pending{Pending::kGnss, f, {}, {}, {}, {}}, status_.gnss);
 }
 
 void Fusion::addHeading(const bb_heading &h)
@@ -102,7 +104,7 @@ void Fusion::addHeading(const bb_heading &h)
 	}
 	last_heading_ = h;
 	have_heading_ = true;
-	queueMeasurement(h.hdr.t_meas_ns, Pending{Pending::kHeading, {}, h, {}, {}}, status_.heading);
+	queueMeasurement(h.hdr.t_meas_ns, Pending{Pending::kHeading, {}, h, {}, {}, {}}, status_.heading);
 }
 
 void Fusion::addWaterSpeed(const bb_water_speed &w)
@@ -119,7 +121,7 @@ void Fusion::addWaterSpeed(const bb_water_speed &w)
 	// from GNSS alone.
 	if (imu_less_ || !aligned_)
 		return;
-	queueMeasurement(w.hdr.t_meas_ns, Pending{Pending::kWater, {}, {}, w, {}}, status_.water);
+	queueMeasurement(w.hdr.t_meas_ns, Pending{Pending::kWater, {}, {}, w, {}, {}}, status_.water);
 }
 
 void Fusion::addRateOfTurn(const bb_rate_of_turn &r)
@@ -134,7 +136,38 @@ void Fusion::addRateOfTurn(const bb_rate_of_turn &r)
 	newest_ns_ = std::max(newest_ns_, r.hdr.t_meas_ns);
 	if (imu_less_ || !aligned_)
 		return;
-	queueMeasurement(r.hdr.t_meas_ns, Pending{Pending::kRot, {}, {}, {}, r}, status_.rot);
+	queueMeasurement(r.hdr.t_meas_ns, Pending{Pending::kRot, {}, {}, {}, r, {}}, status_.rot);
+}
+
+void Fusion::addAttitude(const bb_attitude &a)
+{
+	status_.attitude.received++;
+	// The decoder has range-checked what it read; a reading with neither
+	// angle, or an angle no ship survives, is not one to use.
+	const bool roll_ok = std::isfinite(a.roll_rad) && std::fabs(a.roll_rad) < deg2rad(60.0);
+	const bool pitch_ok = std::isfinite(a.pitch_rad) && std::fabs(a.pitch_rad) < deg2rad(30.0);
+	if (!(a.hdr.flags & BB_SAMPLE_VALID) || (!roll_ok && !pitch_ok) ||
+	    (std::isfinite(a.roll_rad) && !roll_ok) || (std::isfinite(a.pitch_rad) && !pitch_ok)) {
+		status_.attitude.invalid++;
+		return;
+	}
+	newest_ns_ = std::max(newest_ns_, a.hdr.t_meas_ns);
+	imuLessAttitude(a);
+	if (imu_less_ || !aligned_)
+		return;
+	// A motion sensor is a filter itself: its errors are correlated over
+	// seconds, so fusing each of its readings as independent would make the
+	// filter believe it many times too much. One per interval.
+	if (last_attitude_queued_ns_ && a.hdr.t_meas_ns > last_attitude_queued_ns_ &&
+	    sec(a.hdr.t_meas_ns, last_attitude_queued_ns_) < p_.attitude_interval_s) {
+		status_.attitude_skipped++;
+		return;
+	}
+	last_attitude_queued_ns_ = a.hdr.t_meas_ns;
+	Pending pd{};
+	pd.kind = Pending::kAttitude;
+	pd.attitude = a;
+	queueMeasurement(a.hdr.t_meas_ns, pd, status_.attitude);
 }
 
 void Fusion::advanceTo(uint64_t t_ns)

@@ -115,6 +115,28 @@ MeasurementModel<1> rateOfTurnModel(const NavState &x, const Eigen::Vector3d &gy
 	return m;
 }
 
+MeasurementModel<2> rollPitchModel(const NavState &x, const Eigen::Matrix3d &R_i_b)
+{
+	const Geodetic g = ecefToGeodetic(x.p_e_ei_m);
+	const Eigen::Matrix3d R_n_e = rotationEcefFromNed(g.lat_deg, g.lon_deg).transpose();
+	const Eigen::Matrix3d R_n_b = R_n_e * x.R_e_i * R_i_b;
+	const double th = -std::asin(std::clamp(R_n_b(2, 0), -1.0, 1.0));
+	const double psi = std::atan2(R_n_b(1, 0), R_n_b(0, 0));
+	MeasurementModel<2> m;
+	m.h << std::atan2(R_n_b(2, 1), R_n_b(2, 2)), th;
+	// A small rotation a_n on the left of R_n_b moves the Euler angles by
+	// d(phi) = (c psi a_x + s psi a_y) / c theta, d(theta) = -s psi a_x +
+	// c psi a_y (as in rateOfTurnModel); the level does not depend on the
+	// rotation about the vertical. As for the heading, the local level's
+	// turn with the position (1 / R per metre) is left out.
+	const double ct = std::max(std::cos(th), 1e-6), sp = std::sin(psi), cp = std::cos(psi);
+	Eigen::Matrix<double, 2, 3> d_da;
+	d_da << cp / ct, sp / ct, 0.0, -sp, cp, 0.0;
+	m.H.setZero();
+	m.H.block<2, 3>(0, kAtt) = -d_da * R_n_e;
+	return m;
+}
+
 MeasurementModel<1> headingModel(const NavState &x, const Eigen::Matrix3d &R_i_b)
 {
 	MeasurementModel<1> m;

@@ -51,6 +51,11 @@ MeasurementModel<1> rateOfTurnModel(const NavState &x, const Eigen::Vector3d &gy
 // the chip by R_i_b.
 MeasurementModel<1> headingModel(const NavState &x, const Eigen::Matrix3d &R_i_b);
 
+// Roll and pitch (ZYX Euler) of the body axes b, fixed to the chip by R_i_b,
+// in the local NED frame: what a motion reference unit aligned with the
+// ship's axes reports.
+MeasurementModel<2> rollPitchModel(const NavState &x, const Eigen::Matrix3d &R_i_b);
+
 // Heading (yaw of ZYX) of a body-to-NED rotation and its derivative with
 // respect to a small rotation a applied on the left, R' = (I + [a x]) R.
 double headingOf(const Eigen::Matrix3d &R_n_b, Eigen::RowVector3d *d_da);

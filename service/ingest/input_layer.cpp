@@ -32,6 +32,9 @@ NmeaSamplerConfig nmeaSamplerConfig(const SerialPortConfig &p, uint16_t source)
 	nc.latency_ns = (uint64_t)p.latency_ms * 1000000ULL;
 	nc.max_sentence_length = p.max_sentence_length;
 	nc.require_checksum = p.require_checksum;
+	nc.roll_sign = p.roll_positive == RollPositive::kPortDown ? -1.0f : 1.0f;
+	nc.pitch_sign = p.pitch_positive == PitchPositive::kBowDown ? -1.0f : 1.0f;
+	nc.heave_sign = p.heave_positive == HeavePositive::kDown ? -1.0f : 1.0f;
 	return nc;
 }
 

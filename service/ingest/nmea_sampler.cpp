@@ -100,6 +100,18 @@ void NmeaSampler::sentence(const bb_nmea_sentence &s, uint64_t t_start_ns, const
 	if (bb_nmea_framer_decode(&framer_, &s, &m) != 0)
 		return;
 	by_type_[bb_nmea_type_name(m.type)]++;
+	bb_attitude a;
+	if (bb_nmea_attitude_from(&m, t_start_ns, cfg_.latency_ns, &a) == 0) {
+		a.roll_rad *= cfg_.roll_sign;
+		a.pitch_rad *= cfg_.pitch_sign;
+		a.heave_m *= cfg_.heave_sign;
+		emit(a, attitude_seq_, attitudes_, sink.attitude);
+		// A PASHR's heading, when its unit has one, is a heading like any.
+		bb_heading h;
+		if (bb_nmea_heading_from(&m, t_start_ns, cfg_.latency_ns, &h) == 0 && (h.hdr.flags & BB_SAMPLE_VALID))
+			emit(h, heading_seq_, headings_, sink.heading);
+		return;
+	}
 	bb_heading h;
 	if (bb_nmea_heading_from(&m, t_start_ns, cfg_.latency_ns, &h) == 0)
 		return emit(h, heading_seq_, headings_, sink.heading);

@@ -194,6 +194,10 @@ Pipeline::Pipeline(const Config &cfg, std::unique_ptr<FrameRenderer> renderer)
 		st_.rates_of_turn++;
 		fusion_->addRateOfTurn(r);
 	};
+	input_sinks_.nmea.attitude = [this](const bb_attitude &a) {
+		st_.attitudes++;
+		fusion_->addAttitude(a);
+	};
 	input_sinks_.nmea.ais = [this](const bb_ais_report &a) {
 		st_.ais_reports++;
 		nav_->addAis(a);

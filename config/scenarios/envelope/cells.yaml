@@ -155,3 +155,29 @@ cells:
   - name: imu-gaps
     what: "IMU gaps of 0.5 s at 90 s and 3 s at 150 s"
     scenario: {imu: {gaps: [{start_s: 90, duration_s: 0.5}, {start_s: 150, duration_s: 3}]}}
+
+  # The ship's own motion sensor (MRU, INS, autopilot) instead of, or beside,
+  # the box's IMU: roll 5° 8 s as the ferry's.
+  - name: mru-pashr-no-imu
+    what: "no IMU; MRU PASHR 25 Hz (0.01° white, 0.03° slow error) with heading, GNSS 5 Hz; roll 5° 8 s"
+    scenario:
+      imu: {enabled: false}
+      heading: {enabled: false}
+      mru: {enabled: true, sentence: pashr, heading: true, heading_sigma_deg: 0.1}
+      own_ship: {motion: {roll_deg: [{amplitude: 5, period_s: 8}], pitch_deg: [{amplitude: 1.5, period_s: 6, phase_deg: 60}],
+                          heave_m: [{amplitude: 1, period_s: 7}]}}
+  - name: mru-xdr-no-imu
+    what: "no IMU; autopilot XDR pitch/roll 10 Hz (0.1° white, 0.3° slow error) on 4800 Bd, THS 10 Hz; roll 5° 8 s"
+    scenario:
+      imu: {enabled: false}
+      mru: {enabled: true, sentence: xdr, talker: AP, rate_hz: 10, baud: 4800, latency_ms: 50, sigma_deg: 0.1,
+            bias_sigma_deg: 0.3}
+      own_ship: {motion: {roll_deg: [{amplitude: 5, period_s: 8}], pitch_deg: [{amplitude: 1.5, period_s: 6, phase_deg: 60}],
+                          heave_m: [{amplitude: 1, period_s: 7}]}}
+  - name: mru-pashr-icm42688p
+    what: "ICM-42688-P and the MRU PASHR of mru-pashr-no-imu (roll and pitch aid the IMU); roll 5° 8 s"
+    scenario:
+      imu: {noise: icm42688p}
+      mru: {enabled: true, sentence: pashr}
+      own_ship: {motion: {roll_deg: [{amplitude: 5, period_s: 8}], pitch_deg: [{amplitude: 1.5, period_s: 6, phase_deg: 60}],
+                          heave_m: [{amplitude: 1, period_s: 7}]}}

@@ -61,6 +61,15 @@ FusionParams fusionParamsFromConfig(const Config &c)
 		if (c.sensors.serial[i].heading_sigma_deg > 0)
 			p.heading_sigma_by_source[(uint16_t)i] = deg2rad(c.sensors.serial[i].heading_sigma_deg);
 	}
+	p.attitude_sigma_rad = deg2rad(f.attitude.sigma_deg);
+	for (size_t i = 0; i < c.sensors.serial.size(); i++) {
+		if (c.sensors.serial[i].attitude_sigma_deg > 0)
+			p.attitude_sigma_by_source[(uint16_t)i] = deg2rad(c.sensors.serial[i].attitude_sigma_deg);
+	}
+	p.attitude_gate_sigma = f.attitude.gate_sigma;
+	p.attitude_interval_s = f.attitude.interval_s;
+	p.attitude_correlation_s = f.attitude.correlation_s;
+	p.attitude_timeout_s = f.attitude.timeout_s;
 	p.heading_gate_sigma = f.heading.gate_sigma;
 	p.heading_timeout_s = f.heading.timeout_s;
 	p.heading_freeze_s = f.heading.freeze_s;

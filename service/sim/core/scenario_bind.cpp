@@ -195,6 +195,31 @@ void bindSpeedLog(Binder &b, SpeedLogSpec &c)
 				 "takes no speed across the heading as zero).");
 }
 
+void bindMru(Binder &b, MruSpec &c)
+{
+	b.key("enabled", c.enabled).def(c.enabled).doc("Simulate the ship's motion sensor (MRU, INS).");
+	b.key("port", c.port).def(c.port).check(cfg::isIdentifier, cfg::kIdentifierDoc).doc("Serial port name.");
+	b.key("baud", c.baud_bd).def(c.baud_bd).oneOf({4800, 9600, 19200, 38400, 115200}).unit("Bd").doc("Line rate.");
+	b.key("sentence", c.sentence).def(c.sentence)
+		.doc("pashr (roll, pitch, heave, optional heading and sigmas), xdr (PTCH and ROLL transducers) or phtro.");
+	b.key("talker", c.talker).def(c.talker).check(isTalker, "two upper-case letters").doc("Talker id (XDR).");
+	b.key("rate_hz", c.rate_hz).def(c.rate_hz).range(0.5, 100).unit("Hz").doc("Output rate.");
+	b.key("latency_ms", c.latency_ms).def(c.latency_ms).range(0, 2000).unit("ms").doc("Measurement to first byte.");
+	b.key("sigma_deg", c.sigma_deg).def(c.sigma_deg).range(0, 10).unit("deg").doc("White error of roll and pitch.");
+	b.key("bias_sigma_deg", c.bias_sigma_deg).def(c.bias_sigma_deg).range(0, 10).unit("deg")
+		.doc("1-sigma of the slow error of roll and pitch (first-order Gauss-Markov).");
+	b.key("bias_tau_s", c.bias_tau_s).def(c.bias_tau_s).range(0.1, 100000).unit("s").doc("Its correlation time.");
+	b.key("heave_sigma_m", c.heave_sigma_m).def(c.heave_sigma_m).range(0, 10).unit("m").doc("White error of heave.");
+	b.key("heading", c.heading).def(c.heading).doc("PASHR: send the true heading too.");
+	b.key("heading_sigma_deg", c.heading_sigma_deg).def(c.heading_sigma_deg).range(0, 30).unit("deg")
+		.doc("White error of that heading.");
+	b.key("send_sigmas", c.send_sigmas).def(c.send_sigmas).doc("PASHR: fill the roll, pitch and heading sigma fields.");
+	b.list("outages", c.outages, bindWindow).maxItems(100).doc("Intervals where the sensor sends nothing.");
+	b.key("filter_sigma_deg", c.filter_sigma_deg).def(c.filter_sigma_deg).range(0, 10).unit("deg")
+		.doc("Written into the recorded bridgebox.yaml as the port's attitude_sigma_deg; 0: the root sum square "
+		     "of sigma_deg and bias_sigma_deg.");
+}
+
 void bindWater(Binder &b, WaterSpec &c)
 {
 	b.key("current_set_deg", c.current_set_deg).def(c.current_set_deg).range(0, 360).unit("deg")
@@ -295,6 +320,7 @@ void bindScenario(Binder &b, Scenario &c)
 	b.section("gnss", c.gnss, bindGnss).doc("The GNSS receiver (NMEA 0183).");
 	b.section("heading", c.heading, bindHeading).doc("The heading sensor (NMEA 0183).");
 	b.section("speed_log", c.speed_log, bindSpeedLog).doc("The speed log (NMEA 0183 VHW).");
+	b.section("mru", c.mru, bindMru).doc("The ship's motion sensor (NMEA 0183 PASHR, XDR or PHTRO).");
 	b.section("water", c.water, bindWater).doc("Current and leeway.");
 	b.section("ais", c.ais, bindAis).doc("The AIS transponder (AIVDM).");
 	b.list("targets", c.targets, bindTarget).maxItems(200).doc("Other ships, with AIS.");

@@ -168,6 +168,7 @@ private:
 		use(s_.gnss.enabled, s_.gnss.port, s_.gnss.baud_bd, "gnss");
 		use(s_.heading.enabled, s_.heading.port, s_.heading.baud_bd, "heading");
 		use(s_.speed_log.enabled, s_.speed_log.port, s_.speed_log.baud_bd, "speed_log");
+		use(s_.mru.enabled, s_.mru.port, s_.mru.baud_bd, "mru");
 		use(s_.ais.enabled, s_.ais.port, s_.ais.baud_bd, "ais");
 	}
 

@@ -29,7 +29,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock; // wall time for the statistics only
 
-enum class Ev { kImuSample, kFifoRead, kGnss, kHeading, kAisTarget, kAisStatic, kAisAid, kFrame, kTruthTick, kSpeedLog };
+enum class Ev { kImuSample, kFifoRead, kGnss, kHeading, kAisTarget, kAisStatic, kAisAid, kFrame, kTruthTick, kSpeedLog, kMru };
 
 struct Event {
 	uint64_t t_ns;
@@ -98,6 +98,19 @@ std::string installationYaml(const Scenario &s, const WorldScene &scene)
 		port(s.heading.port, s.heading.baud_bd, InputRole::kHeading, (int)std::lround(s.heading.latency_ms));
 	if (s.speed_log.enabled)
 		port(s.speed_log.port, s.speed_log.baud_bd, InputRole::kLog, (int)std::lround(s.speed_log.latency_ms));
+	if (s.mru.enabled) {
+		port(s.mru.port, s.mru.baud_bd, InputRole::kMru, (int)std::lround(s.mru.latency_ms));
+		for (SerialPortConfig &p : c.sensors.serial)
+			if (p.name == s.mru.port)
+				p.attitude_sigma_deg = s.mru.filter_sigma_deg > 0
+							       ? s.mru.filter_sigma_deg
+							       : std::max(0.005, std::hypot(s.mru.sigma_deg, s.mru.bias_sigma_deg));
+		// Its heading (PASHR) at its own sigma; the slow error's time is known here.
+		for (SerialPortConfig &p : c.sensors.serial)
+			if (p.name == s.mru.port && s.mru.heading)
+				p.heading_sigma_deg = std::max(0.01, s.mru.heading_sigma_deg);
+		c.fusion.attitude.correlation_s = s.mru.bias_tau_s;
+	}
 	if (s.ais.enabled)
 		port(s.ais.port, s.ais.baud_bd, InputRole::kAis, 0);
 	c.sensors.imu.enabled = s.imu.enabled;
@@ -279,6 +292,10 @@ private:
 			log_line_ = port(s_.speed_log.port, s_.speed_log.baud_bd, "log");
 			speed_log_ = std::make_unique<SpeedLogTalker>(s_.speed_log, s_.seed);
 		}
+		if (s_.mru.enabled) {
+			mru_line_ = port(s_.mru.port, s_.mru.baud_bd, "mru");
+			mru_ = std::make_unique<MruTalker>(s_.mru, s_.seed, start_utc);
+		}
 		if (s_.ais.enabled) {
 			ais_line_ = port(s_.ais.port, s_.ais.baud_bd, "ais");
 			ais_ = std::make_unique<AisTalker>(s_, s_.seed, start_utc);
@@ -350,6 +367,8 @@ private:
 			push(monoTime(0), Ev::kHeading, 0);
 		if (speed_log_)
 			push(monoTime(0), Ev::kSpeedLog, 0);
+		if (mru_)
+			push(monoTime(0), Ev::kMru, 0);
 		if (ais_) {
 			// Stations start at staggered times within their first interval, as
 			// a radio channel would have them; statics within the first 10 s.
@@ -515,6 +534,24 @@ private:
 			push(monoTime(speed_log_->epochTime_s(e.index + 1)), Ev::kSpeedLog, e.index + 1);
 			break;
 		}
+		case Ev::kMru: {
+			own_.advanceTo(t);
+			bool dead = false;
+			for (const TimeWindow &w : s_.mru.outages)
+				dead = dead || (t >= w.start_s && t < w.start_s + w.duration_s);
+			if (!dead) {
+				const ShipTruth &st = own_.truth();
+				if (!have_mru_h0_) {
+					mru_h0_m_ = st.ref.h_m; // heave about where the voyage starts
+					have_mru_h0_ = true;
+				}
+				mru_line_->send(e.t_ns + (uint64_t)std::llround(s_.mru.latency_ms * 1e6),
+						mru_->sentences(t, st.roll_rad, st.pitch_rad, st.heading_rad, st.ref.h_m - mru_h0_m_));
+				st_.mru_outputs++;
+			}
+			push(monoTime(mru_->epochTime_s(e.index + 1)), Ev::kMru, e.index + 1);
+			break;
+		}
 		case Ev::kAisTarget: {
 			const Target &tg = s_.targets[e.index];
 			const PlanState ps = scene_.targetState(e.index, t);
@@ -627,7 +664,11 @@ private:
 	std::priority_queue<Pending, std::vector<Pending>, std::greater<Pending>> pending_;
 	std::map<std::string, Line> lines_;
 	UartLine *gnss_line_ = nullptr, *heading_line_ = nullptr, *ais_line_ = nullptr, *log_line_ = nullptr;
+	UartLine *mru_line_ = nullptr;
 	std::unique_ptr<SpeedLogTalker> speed_log_;
+	std::unique_ptr<MruTalker> mru_;
+	double mru_h0_m_ = 0;
+	bool have_mru_h0_ = false;
 	std::unique_ptr<GnssTalker> gnss_;
 	std::unique_ptr<HeadingTalker> heading_;
 	std::unique_ptr<AisTalker> ais_;

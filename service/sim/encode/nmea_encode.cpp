@@ -354,6 +354,46 @@ int encodeRot(double rate_deg_min, bool valid, std::string_view talker, std::str
 	return NmeaBuilder('$', address(talker, "ROT")).fixed(rate_deg_min, 1).letter(valid ? 'A' : 'V').finish(out);
 }
 
+int encodePashr(const PashrFields &f, std::string &out)
+{
+	if (badValue(f.heading_true_deg) || std::isnan(f.roll_deg) || std::isnan(f.pitch_deg) || badValue(f.roll_deg) ||
+	    badValue(f.pitch_deg) || badValue(f.heave_m))
+		return -ERANGE;
+	const UtcParts t = splitUtc(f.t_utc_ns, 3);
+	NmeaBuilder b('$', "PASHR");
+	appendTime(b, t, 3);
+	if (std::isnan(f.heading_true_deg))
+		b.empty();
+	else
+		b.fixed(wrapRounded(f.heading_true_deg, 2, 360), 2);
+	b.letter('T').fixed(f.roll_deg, 2).fixed(f.pitch_deg, 2).fixed(f.heave_m, 2);
+	b.fixed(f.sigma_roll_deg, 3).fixed(f.sigma_pitch_deg, 3).fixed(f.sigma_heading_deg, 3);
+	b.integer(f.aiding).integer(f.imu_status);
+	return b.finish(out);
+}
+
+int encodeXdrAttitude(double pitch_deg, double roll_deg, std::string_view talker, std::string &out)
+{
+	if (!validTalker(talker))
+		return -EINVAL;
+	if (badValue(pitch_deg) || badValue(roll_deg))
+		return -ERANGE;
+	NmeaBuilder b('$', address(talker, "XDR"));
+	b.letter('A').fixed(pitch_deg, 3).letter('D').text("PTCH");
+	b.letter('A').fixed(roll_deg, 3).letter('D').text("ROLL");
+	return b.finish(out);
+}
+
+int encodePhtro(double pitch_deg, double roll_deg, std::string &out)
+{
+	if (std::isnan(pitch_deg) || std::isnan(roll_deg) || badValue(pitch_deg) || badValue(roll_deg))
+		return -ERANGE;
+	NmeaBuilder b('$', "PHTRO");
+	b.fixed(std::fabs(pitch_deg), 2).letter(pitch_deg >= 0 ? 'M' : 'P');
+	b.fixed(std::fabs(roll_deg), 2).letter(roll_deg >= 0 ? 'T' : 'B');
+	return b.finish(out);
+}
+
 // $VWVHW,231.4,T,,M,10.05,N,18.61,K*6E
 int encodeVhw(double heading_true_deg, double speed_kn, std::string_view talker, std::string &out,
 	      const NmeaStyle &style)

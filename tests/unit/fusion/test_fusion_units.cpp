@@ -251,6 +251,7 @@ struct Captured {
 	std::vector<bb_heading> headings;
 	std::vector<bb_water_speed> water;
 	std::vector<bb_rate_of_turn> rot;
+	std::vector<bb_attitude> att;
 	ingest::SampleSink sink()
 	{
 		ingest::SampleSink s;
@@ -258,6 +259,7 @@ struct Captured {
 		s.heading = [this](const bb_heading &h) { headings.push_back(h); };
 		s.water = [this](const bb_water_speed &w) { water.push_back(w); };
 		s.rot = [this](const bb_rate_of_turn &r) { rot.push_back(r); };
+		s.attitude = [this](const bb_attitude &a) { att.push_back(a); };
 		return s;
 	}
 };
@@ -384,4 +386,102 @@ TEST(RateOfTurn, VoidOrNanReadingsAreCountedInvalid)
 	f.addRateOfTurn(r);
 	EXPECT_EQ(f.status().rot.received, 2u);
 	EXPECT_EQ(f.status().rot.invalid, 2u);
+}
+
+TEST(NmeaSampler, MotionSensorAttitudeWithThePortsSigns)
+{
+	// GIVEN a port whose unit sends roll positive port down
+	ingest::NmeaSamplerConfig c;
+	c.baud_bd = 38400;
+	c.latency_ns = 20000000ULL;
+	c.roll_sign = -1;
+	ingest::NmeaSampler s(c);
+	Captured cap;
+	const std::string text = withChecksum("PASHR,120000.00,45.00,T,2.00,-1.00,0.30,0.02,0.02,0.1,1,1") +
+				 withChecksum("PASHR,120000.04,,T,2.10,-1.00") + withChecksum("APXDR,A,0.5,D,PTCH") +
+				 withChecksum("IIXDR,C,19.5,C,AIRTEMP");
+	s.feed((const uint8_t *)text.data(), text.size(), 2000000000ULL, cap.sink());
+	// THEN three attitudes with its roll turned into ours, a heading from
+	// the PASHR that has one, and the temperature is nobody's
+	ASSERT_EQ(cap.att.size(), 3u);
+	EXPECT_EQ(s.attitudes(), 3u);
+	EXPECT_NEAR(cap.att[0].roll_rad, -deg2rad(2.0), 1e-6);
+	EXPECT_NEAR(cap.att[0].pitch_rad, -deg2rad(1.0), 1e-6);
+	EXPECT_NEAR(cap.att[0].heave_m, 0.3, 1e-6);
+	EXPECT_NEAR(cap.att[2].pitch_rad, deg2rad(0.5), 1e-6);
+	EXPECT_TRUE(std::isnan(cap.att[2].roll_rad));
+	ASSERT_EQ(cap.headings.size(), 1u);
+	EXPECT_NEAR(cap.headings[0].heading_rad, deg2rad(45), 1e-6);
+	EXPECT_EQ(cap.att[1].hdr.seq, 1u);
+	EXPECT_TRUE(cap.fixes.empty());
+}
+
+namespace {
+
+bb_attitude attitudeAt(uint64_t t_ns, double roll_deg, double pitch_deg)
+{
+	bb_attitude a{};
+	a.hdr.t_meas_ns = a.hdr.t_rx_ns = t_ns;
+	a.hdr.flags = BB_SAMPLE_VALID;
+	a.roll_rad = (float)deg2rad(roll_deg);
+	a.pitch_rad = (float)deg2rad(pitch_deg);
+	a.heave_m = NAN;
+	a.sigma_roll_rad = a.sigma_pitch_rad = NAN;
+	return a;
+}
+
+} // namespace
+
+TEST(ImuLess, MotionSensorGivesTheTiltAndItsSigma)
+{
+	// GIVEN no IMU, a fix, a heading and a motion sensor at 25 Hz
+	FusionParams p;
+	p.imu_enabled = false;
+	p.attitude_sigma_rad = deg2rad(0.05);
+	Fusion f(p);
+	const uint64_t t0 = 1000000000ULL;
+	f.addGnss(fixAt(t0));
+	bb_heading h{};
+	h.hdr.t_meas_ns = t0;
+	h.hdr.flags = BB_SAMPLE_VALID;
+	h.heading_rad = (float)deg2rad(90);
+	h.deviation_rad = h.variation_rad = h.rot_rad_s = NAN;
+	h.reference = BB_HEADING_TRUE;
+	f.addHeading(h);
+	f.addAttitude(attitudeAt(t0, 4.0, -1.0));
+	f.addAttitude(attitudeAt(t0 + 40000000ULL, 4.4, -1.0));
+	// THEN between two readings the tilt is interpolated, with their sigma
+	PoseEstimate e = f.poseAt(t0 + 20000000ULL);
+	ASSERT_TRUE(e.valid);
+	EXPECT_TRUE(e.has_tilt);
+	EXPECT_NEAR(e.roll_deg, 4.2, 1e-4);
+	EXPECT_NEAR(e.pitch_deg, -1.0, 1e-4);
+	// heading east: roll is about east, pitch about south
+	EXPECT_NEAR(e.sigma_att_ned_deg.y(), 0.05, 1e-6);
+	EXPECT_NEAR(e.sigma_att_ned_deg.x(), 0.05, 1e-6);
+	// AND after the newest it is carried on at its rate, less sure
+	e = f.poseAt(t0 + 80000000ULL);
+	EXPECT_NEAR(e.roll_deg, 4.8, 1e-4);
+	EXPECT_GT(e.sigma_att_ned_deg.y(), 0.05 + 1e-4);
+	// AND older than attitude_timeout_s: level, with the large sigma
+	e = f.poseAt(t0 + 40000000ULL + (uint64_t)(p.attitude_timeout_s * 1e9) + 1000000ULL);
+	EXPECT_FALSE(e.has_tilt);
+	EXPECT_EQ(e.roll_deg, 0.0);
+	EXPECT_NEAR(e.sigma_att_ned_deg.y(), rad2deg(p.imu_less_tilt_sigma_rad), 1e-6);
+	EXPECT_EQ(f.status().attitude.received, 2u);
+}
+
+TEST(Attitude, AbsurdReadingsAreCountedInvalid)
+{
+	FusionParams p;
+	Fusion f(p);
+	f.addAttitude(attitudeAt(1000000000ULL, 75.0, 0.0));  // capsized
+	f.addAttitude(attitudeAt(1000000000ULL, 0.0, 45.0));  // no ship pitches so
+	bb_attitude a = attitudeAt(1000000000ULL, NAN, NAN);
+	f.addAttitude(a);
+	a = attitudeAt(1000000000ULL, 1.0, 1.0);
+	a.hdr.flags = 0;
+	f.addAttitude(a);
+	EXPECT_EQ(f.status().attitude.received, 4u);
+	EXPECT_EQ(f.status().attitude.invalid, 4u);
 }

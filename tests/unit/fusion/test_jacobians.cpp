@@ -401,6 +401,33 @@ TEST(Jacobians, Heading)
 		EXPECT_LT(worst.e[0][bc], kTolH) << "d(heading)/d(" << kBlockNames[bc] << ")";
 }
 
+TEST(Jacobians, RollPitch)
+{
+	// A motion sensor's roll and pitch: attitude only; the local level's
+	// turn with the position (1 / R per metre) is left out, as for the
+	// heading.
+	std::mt19937 rng(31);
+	WorstPerBlock<2> worst;
+	for (int n = 0; n < kCases; n++) {
+		const Case c = randomCase(rng);
+		const MeasurementModel<2> m = rollPitchModel(c.x, c.R_i_b);
+		Eigen::Matrix<double, 2, kStates> Hn = numericH<2>(
+			c, [&](const NavState &x, const Eigen::Vector3d &, const Eigen::Vector2d &) {
+				return rollPitchModel(x, c.R_i_b).h;
+			}, true);
+		const double bound = 2.0 / 6.3e6;
+		EXPECT_EQ((m.H.block<2, 3>(0, kPos).norm()), 0.0);
+		EXPECT_LT((Hn.block<2, 3>(0, kPos).norm()), bound) << "case " << n;
+		Hn.block<2, 3>(0, kPos).setZero();
+		worst.add(m.H, Hn);
+	}
+	const char *rows[] = {"roll", "pitch"};
+	worst.print("Roll/pitch H", rows);
+	for (int r = 0; r < 2; r++)
+		for (int bc = 0; bc < kBlocks; bc++)
+			EXPECT_LT(worst.e[r][bc], kTolH) << rows[r] << " d/d(" << kBlockNames[bc] << ")";
+}
+
 TEST(Jacobians, WaterVelocity)
 {
 	// The speed log's model: velocity of the lever arm, the heading that

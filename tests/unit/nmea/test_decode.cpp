@@ -880,4 +880,131 @@ TEST(NmeaJson, FixedFormat)
 	EXPECT_STREQ(buf, "{\"address\":\"GPGGA\",\"reject\":\"truncated\",\"text\":\"$GPGGA,030130\"}");
 }
 
+// ---- motion sensors: PASHR, XDR, PHTRO ---------------------------------------
+
+TEST(NmeaPashr, EveryFieldAndTheShortLayout)
+{
+	bb_nmea_pashr p;
+	// OxTS RT (tests/data/nmea-gpsd/rst39.log)
+	ASSERT_EQ(parse(bb_nmea_parse_pashr, "$PASHR,204132.040,010.99,T,+00.41,-00.75,-00.84,0.151,0.088,0.569,1,0*0D", &p), 0);
+	EXPECT_EQ(p.time_ns, tod(20, 41, 32, 40));
+	EXPECT_FLOAT_EQ(p.heading_true_deg, 10.99f);
+	EXPECT_FLOAT_EQ(p.roll_deg, 0.41f);
+	EXPECT_FLOAT_EQ(p.pitch_deg, -0.75f);
+	EXPECT_FLOAT_EQ(p.heave_m, -0.84f);
+	EXPECT_FLOAT_EQ(p.sigma_roll_deg, 0.151f);
+	EXPECT_FLOAT_EQ(p.sigma_pitch_deg, 0.088f);
+	EXPECT_FLOAT_EQ(p.sigma_heading_deg, 0.569f);
+	EXPECT_EQ(p.aiding, 1);
+	EXPECT_EQ(p.imu_status, 0);
+	// An older unit stops after the pitch; a unit without GNSS heading
+	// leaves it empty.
+	ASSERT_EQ(parse(bb_nmea_parse_pashr, "$PASHR,120000.00,,T,-2.50,1.25", &p), 0);
+	EXPECT_TRUE(std::isnan(p.heading_true_deg));
+	EXPECT_FLOAT_EQ(p.roll_deg, -2.5f);
+	EXPECT_TRUE(std::isnan(p.heave_m));
+	EXPECT_TRUE(std::isnan(p.sigma_roll_deg));
+	EXPECT_EQ(p.aiding, BB_NMEA_INT_NONE);
+}
+
+TEST(NmeaPashr, AbsurdOrBrokenFieldsAreRejected)
+{
+	bb_nmea_pashr p;
+	EXPECT_EQ(parse(bb_nmea_parse_pashr, "$PASHR,120000.00,10.0,T,181.0,1.0", &p), -ERANGE);   // roll
+	EXPECT_EQ(parse(bb_nmea_parse_pashr, "$PASHR,120000.00,10.0,T,1.0,91.0", &p), -ERANGE);    // pitch
+	EXPECT_EQ(parse(bb_nmea_parse_pashr, "$PASHR,120000.00,10.0,T,1.0,1.0,250.0", &p), -ERANGE); // heave
+	EXPECT_EQ(parse(bb_nmea_parse_pashr, "$PASHR,120000.00,10.0,T,1.0,1.0,0,-0.1", &p), -ERANGE); // sigma
+	EXPECT_EQ(parse(bb_nmea_parse_pashr, "$PASHR,120000.00,10.0,T,1.0,1.0,0,0.1,0.1,0.1,3", &p), -ERANGE);
+	EXPECT_EQ(parse(bb_nmea_parse_pashr, "$PASHR,120000.00,10.0,M,1.0,1.0", &p), -EPROTO);      // not true
+	EXPECT_EQ(parse(bb_nmea_parse_pashr, "$PASHR,120000.00,10.0,T,1.x,1.0", &p), -EPROTO);
+	EXPECT_EQ(parse(bb_nmea_parse_pashr, "$PASHR,120000.00,10.0,T,1.0", &p), -EPROTO);          // too few
+	EXPECT_EQ(parse(bb_nmea_parse_pashr, "$PASHX,120000.00,10.0,T,1.0,1.0", &p), -ENOMSG);
+	EXPECT_EQ(parse(bb_nmea_parse_pashr, "$GPASHR,120000.00,10.0,T,1.0,1.0", &p), -ENOMSG);
+	// Through the dispatcher: a proprietary sentence we decode, and one we do not.
+	bb_nmea_message m;
+	ASSERT_EQ(decode("$PASHR,120000.00,10.0,T,1.0,1.0", &m), 0);
+	EXPECT_EQ(m.type, BB_NMEA_PASHR);
+	EXPECT_STREQ(bb_nmea_type_name(m.type), "PASHR");
+	EXPECT_STREQ(m.talker, "P");
+	EXPECT_EQ(decode("$PGRME,15.0,M,45.0,M,25.0,M*1C", &m), -ENOMSG);
+	EXPECT_EQ(m.reject, BB_NMEA_REJ_PROPRIETARY);
+	EXPECT_EQ(decode("$PASHR,120000.00,10.0,T,1.0,95.0", &m), -ERANGE);
+	EXPECT_EQ(m.reject, BB_NMEA_REJ_OUT_OF_RANGE);
+}
+
+TEST(NmeaXdr, TransducersAndTheirLimits)
+{
+	bb_nmea_xdr x;
+	// pypilot (tests/data/nmea-gpsd/pypilot.log)
+	ASSERT_EQ(parse(bb_nmea_parse_xdr, "$APXDR,A,3.861,D,ROLL*65", &x), 0);
+	ASSERT_EQ(x.n, 1);
+	EXPECT_EQ(x.m[0].type, 'A');
+	EXPECT_FLOAT_EQ(x.m[0].value, 3.861f);
+	EXPECT_EQ(x.m[0].unit, 'D');
+	EXPECT_STREQ(x.m[0].name, "ROLL");
+	ASSERT_EQ(parse(bb_nmea_parse_xdr, "$IIXDR,C,19.5,C,AIRTEMP,A,-1.5,D,PTCH,P,1.013,B,BARO_WITH_A_LONG_NAME", &x), 0);
+	ASSERT_EQ(x.n, 3);
+	EXPECT_STREQ(x.m[2].name, "BARO_WITH_A"); // truncated to the struct's 11 characters
+	EXPECT_FLOAT_EQ(x.m[1].value, -1.5f);
+	EXPECT_EQ(parse(bb_nmea_parse_xdr, "$IIXDR,A,1.0,D", &x), -EPROTO);           // a partial quadruplet
+	EXPECT_EQ(parse(bb_nmea_parse_xdr, "$IIXDR,A,1.0,D,ROLL,A", &x), -EPROTO);
+	EXPECT_EQ(parse(bb_nmea_parse_xdr, "$IIXDR,A,1.x,D,ROLL", &x), -EPROTO);
+}
+
+TEST(NmeaPhtro, SignLettersBecomeSigns)
+{
+	bb_nmea_phtro p;
+	ASSERT_EQ(parse(bb_nmea_parse_phtro, "$PHTRO,1.25,M,2.50,T", &p), 0);
+	EXPECT_FLOAT_EQ(p.pitch_deg, 1.25f);   // bow up
+	EXPECT_FLOAT_EQ(p.roll_deg, 2.5f);     // port up: starboard down
+	ASSERT_EQ(parse(bb_nmea_parse_phtro, "$PHTRO,1.25,P,2.50,B", &p), 0);
+	EXPECT_FLOAT_EQ(p.pitch_deg, -1.25f);
+	EXPECT_FLOAT_EQ(p.roll_deg, -2.5f);
+	EXPECT_EQ(parse(bb_nmea_parse_phtro, "$PHTRO,1.25,,2.50,T", &p), -EPROTO);   // a magnitude without a sign
+	EXPECT_EQ(parse(bb_nmea_parse_phtro, "$PHTRO,1.25,X,2.50,T", &p), -EPROTO);
+	EXPECT_EQ(parse(bb_nmea_parse_phtro, "$PHTRO,-1.25,M,2.50,T", &p), -ERANGE); // signed and lettered
+	EXPECT_EQ(parse(bb_nmea_parse_phtro, "$PHTRO,1.25,M,200.0,T", &p), -ERANGE);
+}
+
+TEST(NmeaToSample, AttitudeFromEachSentence)
+{
+	bb_attitude a;
+	bb_nmea_message m;
+	const float d2r = (float)(M_PI / 180);
+	ASSERT_EQ(decode("$PASHR,204132.000,010.51,T,+00.39,-00.79,-00.84,0.151,0.075,0.555,1,0*03", &m), 0);
+	ASSERT_EQ(bb_nmea_attitude_from(&m, 1000, 10, &a), 0);
+	EXPECT_EQ(a.hdr.t_meas_ns, 990u);
+	EXPECT_EQ(a.hdr.flags, BB_SAMPLE_TIME_EST | BB_SAMPLE_VALID);
+	EXPECT_FLOAT_EQ(a.roll_rad, 0.39f * d2r);
+	EXPECT_FLOAT_EQ(a.pitch_rad, -0.79f * d2r);
+	EXPECT_FLOAT_EQ(a.heave_m, -0.84f);
+	EXPECT_FLOAT_EQ(a.sigma_roll_rad, 0.151f * d2r);
+	EXPECT_EQ(a.aiding, 1);
+	EXPECT_EQ(a.imu_status, 0);
+	// Its heading is a heading sample's.
+	bb_heading h;
+	ASSERT_EQ(bb_nmea_heading_from(&m, 1000, 10, &h), 0);
+	EXPECT_EQ(h.reference, BB_HEADING_TRUE);
+	EXPECT_FLOAT_EQ(h.heading_rad, 10.51f * d2r);
+
+	ASSERT_EQ(decode("$APXDR,A,0.135,D,PTCH*7C", &m), 0);
+	ASSERT_EQ(bb_nmea_attitude_from(&m, 1000, 10, &a), 0);
+	EXPECT_FLOAT_EQ(a.pitch_rad, 0.135f * d2r);
+	EXPECT_TRUE(std::isnan(a.roll_rad));
+	EXPECT_EQ(a.aiding, BB_ATTITUDE_FLAG_UNKNOWN);
+	ASSERT_EQ(decode("$IIXDR,C,19.5,C,AIRTEMP", &m), 0);
+	EXPECT_EQ(bb_nmea_attitude_from(&m, 1000, 10, &a), -ENOMSG);   // not an attitude
+	ASSERT_EQ(decode("$IIXDR,A,5.0,R,ROLL", &m), 0);
+	EXPECT_EQ(bb_nmea_attitude_from(&m, 1000, 10, &a), -ENOMSG);   // not in degrees
+
+	ASSERT_EQ(decode("$PHTRO,1.25,P,2.50,B", &m), 0);
+	ASSERT_EQ(bb_nmea_attitude_from(&m, 1000, 10, &a), 0);
+	EXPECT_FLOAT_EQ(a.pitch_rad, -1.25f * d2r);
+	EXPECT_FLOAT_EQ(a.roll_rad, -2.5f * d2r);
+	EXPECT_TRUE(std::isnan(a.heave_m));
+
+	ASSERT_EQ(decode("$HEHDT,90.0,T", &m), 0);
+	EXPECT_EQ(bb_nmea_attitude_from(&m, 1000, 10, &a), -ENOMSG);
+}
+
 } // namespace

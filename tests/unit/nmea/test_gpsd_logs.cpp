@@ -20,12 +20,12 @@ const std::string kDir = BB_TEST_DATA_DIR "/nmea-gpsd/";
 
 const std::vector<std::string> kLogs = {
 	"ac12", "ais-nmea", "firefly-II", "garmin15x", "hemi", "mt3339", "nl551e", "polarx2",
-	"quectel-L70", "skytraq-PX1172RH_DS", "triton400", "ublox-lea-5h",
+	"pypilot", "quectel-L70", "rst39", "skytraq-PX1172RH_DS", "triton400", "ublox-lea-5h",
 };
 
 // Logs with a committed golden (tests/data/nmea-gpsd/<log>.expected).
 const std::vector<std::string> kGoldens = {
-	"firefly-II", "polarx2", "skytraq-PX1172RH_DS", "triton400",
+	"firefly-II", "polarx2", "pypilot", "rst39", "skytraq-PX1172RH_DS", "triton400",
 };
 
 std::string load(const std::string &log)
@@ -165,6 +165,129 @@ TEST(GpsdLogFacts, KnownFaultsOfTheseCaptures)
 	c = bbtest::decodeBytes(load("ais-nmea"), bbtest::logConfig()).counters;
 	EXPECT_EQ(c.sentences_ok, 1496u);
 	EXPECT_EQ(c.unknown_sentence, 492u + 183u);   // GSV + AIVDM
+}
+
+// ---- motion sensors ---------------------------------------------------------
+
+// The decoded messages of a log of the given type, in order.
+std::vector<bb_nmea_message> messagesOf(const std::string &log, bb_nmea_type type)
+{
+	std::vector<bb_nmea_message> out;
+	for (const bbtest::Decoded &d : bbtest::decodeBytes(load(log), bbtest::logConfig()).items)
+		if (d.ret == 0 && d.msg.type == type)
+			out.push_back(d.msg);
+	return out;
+}
+
+TEST(MotionSensorLogs, OxtsPashrAgreesWithItsOwnHdt)
+{
+	// GIVEN an OxTS GPS/IMU's capture (rst39): PASHR at 25 Hz, HDT at 1 Hz
+	// just before each ZDA of the next second
+	bbtest::LogResult r = bbtest::decodeBytes(load("rst39"), bbtest::logConfig());
+	int pashr = 0, checked = 0;
+	bb_nmea_pashr last{}, before{};
+	int have = 0;
+	for (const bbtest::Decoded &d : r.items) {
+		ASSERT_EQ(d.ret, 0) << d.text;
+		if (d.msg.type == BB_NMEA_PASHR) {
+			const bb_nmea_pashr &p = d.msg.pashr;
+			pashr++;
+			// A car-mounted unit on a level road: roll and pitch within a
+			// degree and a half, heave within its metre, its own sigmas sent.
+			EXPECT_LT(std::fabs(p.roll_deg), 1.5) << d.text;
+			EXPECT_LT(std::fabs(p.pitch_deg), 1.5) << d.text;
+			EXPECT_LT(std::fabs(p.heave_m), 1.5) << d.text;
+			EXPECT_GT(p.sigma_roll_deg, 0.0f) << d.text;
+			EXPECT_EQ(p.aiding, 1) << d.text;
+			before = last;
+			last = p;
+			have++;
+		} else if (d.msg.type == BB_NMEA_HDT && have >= 2) {
+			// THEN the unit's HDT (sent just before the ZDA of the full
+			// second) is the heading of its PASHR of that second, one
+			// 40 ms tick after the last one: turning at 18 deg/s, carried
+			// on at the rate of the last two
+			const double next = 2.0 * last.heading_true_deg - before.heading_true_deg;
+			EXPECT_NEAR(d.msg.hdt.heading_deg, next, 0.05) << d.text;
+			checked++;
+		}
+	}
+	EXPECT_EQ(pashr, 100);
+	EXPECT_EQ(checked, 4);
+	// AND the first sentence, field by field
+	const std::vector<bb_nmea_message> p = messagesOf("rst39", BB_NMEA_PASHR);
+	ASSERT_FALSE(p.empty());
+	EXPECT_EQ(p[0].pashr.time_ns, ((20 * 3600 + 41 * 60 + 32) * 1000000000LL));
+	EXPECT_FLOAT_EQ(p[0].pashr.heading_true_deg, 10.51f);
+	EXPECT_FLOAT_EQ(p[0].pashr.roll_deg, 0.39f);
+	EXPECT_FLOAT_EQ(p[0].pashr.pitch_deg, -0.79f);
+	EXPECT_FLOAT_EQ(p[0].pashr.heave_m, -0.84f);
+	EXPECT_FLOAT_EQ(p[0].pashr.sigma_roll_deg, 0.151f);
+	EXPECT_FLOAT_EQ(p[0].pashr.sigma_pitch_deg, 0.075f);
+	EXPECT_FLOAT_EQ(p[0].pashr.sigma_heading_deg, 0.555f);
+	EXPECT_EQ(p[0].pashr.imu_status, 0);
+}
+
+TEST(MotionSensorLogs, PypilotXdrAgreesWithGpsd)
+{
+	// GIVEN pypilot's XDR pitch and roll, HDM and ROT, and gpsd's own
+	// decode of them (pypilot.log.chk: one ATT object per sentence, the
+	// latest value of each field)
+	std::ifstream chk(kDir + "pypilot.log.chk");
+	ASSERT_TRUE(chk.good());
+	std::vector<std::string> att;
+	for (std::string line; std::getline(chk, line);)
+		if (line.find("\"class\":\"ATT\"") != std::string::npos)
+			att.push_back(line);
+	auto field = [](const std::string &json, const std::string &key) {
+		const size_t at = json.find("\"" + key + "\":");
+		return at == std::string::npos ? NAN : std::strtod(json.c_str() + at + key.size() + 3, nullptr);
+	};
+	bbtest::LogResult r = bbtest::decodeBytes(load("pypilot"), bbtest::logConfig());
+	ASSERT_EQ(r.items.size(), att.size());
+	double pitch = NAN, roll = NAN;
+	for (size_t i = 0; i < r.items.size(); i++) {
+		const bbtest::Decoded &d = r.items[i];
+		ASSERT_EQ(d.ret, 0) << d.text;
+		if (d.msg.type == BB_NMEA_XDR) {
+			bb_attitude a;
+			ASSERT_EQ(bb_nmea_attitude_from(&d.msg, 1000, 0, &a), 0) << d.text;
+			if (!std::isnan(a.pitch_rad))
+				pitch = a.pitch_rad * 180 / M_PI;
+			if (!std::isnan(a.roll_rad))
+				roll = a.roll_rad * 180 / M_PI;
+		}
+		// THEN after each sentence our latest pitch and roll are gpsd's
+		EXPECT_NEAR(pitch, field(att[i], "pitch"), 1e-4) << d.text;
+		if (!std::isnan(field(att[i], "roll"))) {
+			EXPECT_NEAR(roll, field(att[i], "roll"), 1e-4) << d.text;
+		}
+		if (d.msg.type == BB_NMEA_HDM) {
+			EXPECT_NEAR(d.msg.hdm.heading_deg, field(att[i], "mheading"), 1e-4) << d.text;
+		}
+		if (d.msg.type == BB_NMEA_ROT) {
+			EXPECT_NEAR(d.msg.rot.rot_deg_min, field(att[i], "rot"), 1e-4) << d.text;
+		}
+	}
+}
+
+TEST(MotionSensorLogs, SaabTransponderHeadingAndRateOfTurn)
+{
+	// GIVEN a Saab R4 AIS transponder's own-ship feed: HDT and ROT from
+	// its gyro input, $PFEC proprietary, DTM without a decoder here
+	bb_nmea_counters c = bbtest::decodeBytes(load("saab-r4"), bbtest::logConfig()).counters;
+	EXPECT_EQ(c.proprietary, 12u);
+	// Its GGA has 13 fields (one short of the oldest layout) and its RMC
+	// 11, the variation's E/W missing so that the mode letter sits in its
+	// place: rejected as malformed here (gpsd reads them; docs/NMEA.md,
+	// "Known non-conformance"). The heading sentences are what we use.
+	EXPECT_EQ(c.malformed, 24u);
+	const std::vector<bb_nmea_message> rot = messagesOf("saab-r4", BB_NMEA_ROT);
+	const std::vector<bb_nmea_message> hdt = messagesOf("saab-r4", BB_NMEA_HDT);
+	EXPECT_EQ(rot.size(), 12u);
+	EXPECT_EQ(hdt.size(), 12u);
+	for (const bb_nmea_message &m : rot)
+		EXPECT_TRUE(m.rot.valid);
 }
 
 // ---- golden ----------------------------------------------------------------
@@ -344,6 +467,8 @@ const std::map<std::string, std::set<std::string>> kUnreported = {
 	{"mt3339", {"20:26:40.000"}},          // first epoch
 	{"polarx2", {"11:22:57.000"}},         // first epoch
 	{"quectel-L70", {"15:01:19.000"}},     // first epoch
+	{"rst39", {"20:41:32.000",             // first epoch (PASHR, RMC, then 10 Hz GGA)
+		   "20:41:32.100"}},
 	{"skytraq-PX1172RH_DS", {"00:38:32.000"}}, // first epoch
 	{"triton400", {"03:01:29.000",         // first epoch
 		       "03:01:30.000"}},       // its GGA is spliced, its RMC missing
@@ -461,7 +586,18 @@ TEST_P(Gpsdecode, FixesEqualWhatGpsdecodeReports)
 		    log.c_str(), with_pos, with_track, with_alt, gst.size(), att.size());
 }
 
-INSTANTIATE_TEST_SUITE_P(All, Gpsdecode, ::testing::ValuesIn(kLogs),
+// The logs with GNSS fixes (pypilot is an autopilot's: no GNSS, and
+// gpsdecode 3.22 reports nothing of its $AP sentences).
+std::vector<std::string> gnssLogs()
+{
+	std::vector<std::string> v;
+	for (const std::string &l : kLogs)
+		if (l != "pypilot")
+			v.push_back(l);
+	return v;
+}
+
+INSTANTIATE_TEST_SUITE_P(All, Gpsdecode, ::testing::ValuesIn(gnssLogs()),
 			 [](const auto &info) {
 				 std::string n = info.param;
 				 std::replace(n.begin(), n.end(), '-', '_');

@@ -37,6 +37,7 @@ enum bb_sample_kind {
 	BB_SAMPLE_KIND_FRAME = 5,
 	BB_SAMPLE_KIND_WATER_SPEED = 6,
 	BB_SAMPLE_KIND_RATE_OF_TURN = 7,
+	BB_SAMPLE_KIND_ATTITUDE = 8,
 };
 
 struct bb_sample_hdr {
@@ -130,6 +131,28 @@ struct bb_rate_of_turn {
 	struct bb_sample_hdr hdr;
 	float rot_rad_s;
 	uint8_t reserved[4];
+};
+
+/*
+ * Roll, pitch and heave from the ship's own motion reference unit or INS
+ * (PASHR, XDR, PHTRO): the ZYX Euler angles of the ship's FRD axes in the
+ * local NED frame, roll positive starboard down, pitch positive bow up,
+ * heave positive up. A sentence that carries only some of them (an XDR with
+ * pitch alone) leaves the others NAN. A heading such a sentence carries
+ * goes out as a separate struct bb_heading, so that one heading path
+ * (sigma, freeze, timeout) serves every heading sensor.
+ */
+#define BB_ATTITUDE_FLAG_UNKNOWN 0xff
+struct bb_attitude {
+	struct bb_sample_hdr hdr;
+	float roll_rad;          /* NAN if absent */
+	float pitch_rad;         /* NAN if absent */
+	float heave_m;           /* NAN if absent */
+	float sigma_roll_rad;    /* the sensor's own 1-sigma; NAN if not sent */
+	float sigma_pitch_rad;   /* as above */
+	uint8_t aiding;          /* PASHR: 0 none, 1 GNSS, 2 GNSS and GAMS; BB_ATTITUDE_FLAG_UNKNOWN */
+	uint8_t imu_status;      /* PASHR's IMU flag as sent (vendors disagree on its sense) */
+	uint8_t reserved[2];
 };
 
 /* bb_ais_report.kind: what the report describes */

@@ -209,15 +209,57 @@ struct bb_nmea_vhw {
 	float stw_m_s;          /* speed through water, from knots, else from km/h */
 };
 
+/* XDR, transducer measurements: up to BB_NMEA_XDR_MAX quadruplets */
+#define BB_NMEA_XDR_MAX 6
+struct bb_nmea_xdr_measurement {
+	char type;          /* transducer type: 'A' angular displacement, 'C' temperature, ... */
+	char unit;          /* 'D' degrees, 'C' celsius, ... */
+	float value;        /* NAN if empty */
+	char name[12];      /* transducer id, NUL-terminated (truncated at 11 characters) */
+};
+struct bb_nmea_xdr {
+	struct bb_nmea_xdr_measurement m[BB_NMEA_XDR_MAX];
+	uint8_t n;          /* quadruplets present */
+};
+
+/*
+ * PASHR, attitude (Ashtech/Trimble/Applanix/OxTS/Hemisphere RT300 layout;
+ * tests/data/nmea-gpsd/rst39.log). Signs as sent: this layout's documents
+ * say roll positive starboard down (port up), pitch positive bow up, heave
+ * positive up; a port whose unit differs flips them in its configuration.
+ */
+struct bb_nmea_pashr {
+	int64_t time_ns;           /* UTC time of day */
+	float heading_true_deg;    /* [0, 360); NAN if empty */
+	float roll_deg;            /* signed, |roll| <= 180 */
+	float pitch_deg;           /* signed, |pitch| <= 90 */
+	float heave_m;             /* signed; NAN if empty */
+	float sigma_roll_deg;      /* 1-sigma, >= 0; NAN if empty */
+	float sigma_pitch_deg;
+	float sigma_heading_deg;
+	int16_t aiding;            /* 0 none, 1 GNSS, 2 GNSS and GAMS; -1 empty */
+	int16_t imu_status;        /* as sent (0 or 1); -1 empty */
+};
+
+/*
+ * PHTRO, pitch and roll (iXblue/Exail Octans, made from the field
+ * definitions: no real log): magnitudes with letters, turned into signs.
+ */
+struct bb_nmea_phtro {
+	float pitch_deg;           /* bow up positive ('M' bow up, 'P' bow down) */
+	float roll_deg;            /* starboard down positive ('T' port up, 'B' port down) */
+};
+
 enum bb_nmea_type {
 	BB_NMEA_NONE = 0,   /* nothing decoded (rejected) */
 	BB_NMEA_GGA, BB_NMEA_RMC, BB_NMEA_GLL, BB_NMEA_VTG, BB_NMEA_GSA,
 	BB_NMEA_GST, BB_NMEA_GNS, BB_NMEA_ZDA,
 	BB_NMEA_HDT, BB_NMEA_HDG, BB_NMEA_HDM, BB_NMEA_THS, BB_NMEA_ROT, BB_NMEA_VHW,
+	BB_NMEA_XDR, BB_NMEA_PASHR, BB_NMEA_PHTRO,
 	BB_NMEA_TYPE_COUNT
 };
 
-/* "GGA", ...; "NONE" for BB_NMEA_NONE, "?" if out of range. */
+/* "GGA", ..., "PASHR" (proprietary: the whole address); "NONE" for BB_NMEA_NONE, "?" if out of range. */
 const char *bb_nmea_type_name(enum bb_nmea_type type);
 
 /* One decoded sentence: the tag says which union member is filled. */
@@ -240,6 +282,9 @@ struct bb_nmea_message {
 		struct bb_nmea_ths ths;
 		struct bb_nmea_rot rot;
 		struct bb_nmea_vhw vhw;
+		struct bb_nmea_xdr xdr;
+		struct bb_nmea_pashr pashr;
+		struct bb_nmea_phtro phtro;
 	};
 };
 
@@ -265,11 +310,16 @@ int bb_nmea_parse_hdm(const char *s, size_t len, struct bb_nmea_hdm *out);
 int bb_nmea_parse_ths(const char *s, size_t len, struct bb_nmea_ths *out);
 int bb_nmea_parse_rot(const char *s, size_t len, struct bb_nmea_rot *out);
 int bb_nmea_parse_vhw(const char *s, size_t len, struct bb_nmea_vhw *out);
+int bb_nmea_parse_xdr(const char *s, size_t len, struct bb_nmea_xdr *out);
+/* Proprietary: the address must be exactly "PASHR" / "PHTRO". */
+int bb_nmea_parse_pashr(const char *s, size_t len, struct bb_nmea_pashr *out);
+int bb_nmea_parse_phtro(const char *s, size_t len, struct bb_nmea_phtro *out);
 
 /*
  * Dispatch on the address field: check the talker against the accepted list
- * (GP GL GA GB BD GN GQ HE HC HN II IN AI AB), look the formatter up in the
- * decoder table and decode. S as for the per-sentence decoders, but '!'
+ * (GP GL GA GB BD GN GQ HE HC HN II IN AI AB VW TI AP), look the formatter up
+ * in the decoder table and decode; of the proprietary sentences, PASHR and
+ * PHTRO are decoded. S as for the per-sentence decoders, but '!'
  * sentences are accepted too (and reported as unknown sentences: AIS
  * payloads are drivers/ais's job).
  *
@@ -277,7 +327,7 @@ int bb_nmea_parse_vhw(const char *s, size_t len, struct bb_nmea_vhw *out);
  *
  * Returns 0 (out->type says which member is filled), or:
  *   -ENOMSG  unknown talker (out->reject = BB_NMEA_REJ_UNKNOWN_TALKER),
- *            proprietary "$P..." (BB_NMEA_REJ_PROPRIETARY), or a formatter
+ *            another proprietary "$P..." (BB_NMEA_REJ_PROPRIETARY), or a formatter
  *            without a decoder here (BB_NMEA_REJ_UNKNOWN_SENTENCE)
  *   -EPROTO  malformed field (BB_NMEA_REJ_MALFORMED)
  *   -ERANGE  out of range (BB_NMEA_REJ_OUT_OF_RANGE)
@@ -346,7 +396,7 @@ void bb_nmea_gnss_fix_init(struct bb_gnss_fix *fix, uint64_t t_rx_ns, uint64_t l
 int bb_nmea_gnss_fix_merge(struct bb_gnss_fix *fix, const struct bb_nmea_message *m);
 
 /*
- * Turn HDT, THS (true) or HDG, HDM (magnetic) into a heading sample stamped
+ * Turn HDT, THS, PASHR (true) or HDG, HDM (magnetic) into a heading sample stamped
  * as above. heading_rad is the value as sent: for HDG the magnetic *sensor*
  * heading, so true heading = heading + deviation + variation; for HDM the
  * magnetic heading (deviation NAN). rot_rad_s is NAN. BB_SAMPLE_VALID is set
@@ -376,6 +426,19 @@ int bb_nmea_water_speed_from(const struct bb_nmea_message *m, uint64_t t_rx_ns, 
  */
 int bb_nmea_rate_of_turn_from(const struct bb_nmea_message *m, uint64_t t_rx_ns, uint64_t latency_ns,
 			      struct bb_rate_of_turn *out);
+
+/*
+ * Turn PASHR, PHTRO or an XDR with angular transducers named PTCH/PITCH or
+ * ROLL (type A, unit D) into an attitude sample stamped as above, signs as
+ * the sentence's definition has them (struct bb_attitude's). What the
+ * sentence does not carry is NAN. BB_SAMPLE_VALID is set when roll or
+ * pitch is present. A PASHR's heading is bb_nmea_heading_from's.
+ *
+ * Returns 0, -ENOMSG for another message type or an XDR without pitch or
+ * roll, or -EINVAL for NULL arguments.
+ */
+int bb_nmea_attitude_from(const struct bb_nmea_message *m, uint64_t t_rx_ns, uint64_t latency_ns,
+			  struct bb_attitude *out);
 
 #ifdef __cplusplus
 }

@@ -43,6 +43,10 @@ struct SerialPortConfig {
 	InputRole role{};
 	int latency_ms{};    // subtracted from the receive time of each sentence
 	double heading_sigma_deg{}; // noise of the heading this port carries; 0: fusion.heading.sigma_deg
+	double attitude_sigma_deg{}; // of the roll and pitch it carries (PASHR, XDR, PHTRO); 0: fusion.attitude.sigma_deg
+	RollPositive roll_positive{};
+	PitchPositive pitch_positive{};
+	HeavePositive heave_positive{};
 	int max_sentence_length{};
 	bool require_checksum{};
 };
@@ -277,6 +281,15 @@ struct FusionWater {
 	double current_rw_m_s_rts{};
 };
 
+struct FusionAttitude {
+	FusionAttitude();
+	double sigma_deg{};
+	double gate_sigma{};
+	double interval_s{};
+	double correlation_s{};
+	double timeout_s{};
+};
+
 struct FusionConfig {
 	FusionConfig();
 	int delay_horizon_ms{};
@@ -286,6 +299,7 @@ struct FusionConfig {
 	FusionGnss gnss;
 	FusionHeading heading;
 	FusionWater water;
+	FusionAttitude attitude;
 };
 
 // A charted aid to navigation (buoy, beacon) drawn by the overlays.

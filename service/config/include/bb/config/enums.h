@@ -40,9 +40,20 @@ enum class Parity { kNone, kEven, kOdd };
 BB_CONFIG_ENUM_TRAITS(Parity, {Parity::kNone, "none"}, {Parity::kEven, "even"}, {Parity::kOdd, "odd"});
 
 // What an NMEA input carries; decides which decoders see its sentences.
-enum class InputRole { kGnss, kHeading, kAis, kLog, kMixed };
+enum class InputRole { kGnss, kHeading, kAis, kLog, kMru, kMixed };
 BB_CONFIG_ENUM_TRAITS(InputRole, {InputRole::kGnss, "gnss"}, {InputRole::kHeading, "heading"},
-		      {InputRole::kAis, "ais"}, {InputRole::kLog, "log"}, {InputRole::kMixed, "mixed"});
+		      {InputRole::kAis, "ais"}, {InputRole::kLog, "log"}, {InputRole::kMru, "mru"},
+		      {InputRole::kMixed, "mixed"});
+
+// The sign conventions of a motion sensor's roll, pitch and heave, per port:
+// makers differ, and a sign wrong is a horizon tilted the wrong way.
+enum class RollPositive { kStarboardDown, kPortDown };
+BB_CONFIG_ENUM_TRAITS(RollPositive, {RollPositive::kStarboardDown, "starboard_down"},
+		      {RollPositive::kPortDown, "port_down"});
+enum class PitchPositive { kBowUp, kBowDown };
+BB_CONFIG_ENUM_TRAITS(PitchPositive, {PitchPositive::kBowUp, "bow_up"}, {PitchPositive::kBowDown, "bow_down"});
+enum class HeavePositive { kUp, kDown };
+BB_CONFIG_ENUM_TRAITS(HeavePositive, {HeavePositive::kUp, "up"}, {HeavePositive::kDown, "down"});
 
 enum class ImuChip { kIcm42688p, kLsm6dsox };
 BB_CONFIG_ENUM_TRAITS(ImuChip, {ImuChip::kIcm42688p, "icm42688p"}, {ImuChip::kLsm6dsox, "lsm6dsox"});

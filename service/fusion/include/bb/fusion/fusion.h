@@ -63,8 +63,9 @@ struct SensorCounters {
 struct FusionStatus {
 	FusionMode mode = FusionMode::kInitialising;
 	uint32_t reasons = kReasonAligning;
-	SensorCounters imu, gnss, heading, water, rot;
+	SensorCounters imu, gnss, heading, water, rot, attitude;
 	uint64_t imu_gaps = 0, gnss_resets = 0;
+	uint64_t attitude_skipped = 0; // readings between two fused ones (fusion.attitude.interval_s)
 };
 
 class Fusion
@@ -79,6 +80,9 @@ public:
 	void addWaterSpeed(const bb_water_speed &w);
 	// Rate of turn (ROT) from a gyrocompass: the heading's rate.
 	void addRateOfTurn(const bb_rate_of_turn &r);
+	// Roll and pitch from the ship's motion sensor (MRU, INS): aiding with
+	// an IMU, the tilt itself without one.
+	void addAttitude(const bb_attitude &a);
 	// Let time pass without an IMU sample (IMU-less boxes, timeouts): the
 	// caller's notion of "now" from any sample it received.
 	void advanceTo(uint64_t t_ns);
@@ -106,15 +110,17 @@ private:
 	//   gnss_update.cpp    GNSS position and velocity updates
 	//   heading_update.cpp true and magnetic headings, their update
 	//   water_update.cpp   speed through water and the current
+	//   attitude_update.cpp roll and pitch from a motion sensor
 	//   imu_less.cpp       the estimate without an IMU
 	//   pose.cpp           poseAt(): the history, or the prediction ahead
 	//   status.cpp         mode and reasons
 	struct Pending {
-		enum Kind { kGnss, kHeading, kWater, kRot } kind;
+		enum Kind { kGnss, kHeading, kWater, kRot, kAttitude } kind;
 		bb_gnss_fix gnss;
 		bb_heading heading;
 		bb_water_speed water;
 		bb_rate_of_turn rot;
+		bb_attitude attitude;
 	};
 
 	// delay_queue.cpp
@@ -136,11 +142,18 @@ private:
 	double headingSigma(const bb_heading &h) const;
 	void fuseWaterSpeed(const bb_water_speed &w);
 	void fuseRateOfTurn(const bb_rate_of_turn &r);
+	// attitude_update.cpp
+	void fuseAttitude(const bb_attitude &a);
+	double attitudeSigma(const bb_attitude &a, double sensor_sigma_rad) const;
 	bool trueHeading(const bb_heading &h, double *psi_rad) const;
 	// imu_less.cpp
 	void imuLessGnss(const bb_gnss_fix &f);
 	void imuLessHeading(const bb_heading &h);
 	PoseEstimate imuLessPose(uint64_t t_ns) const;
+	void imuLessAttitude(const bb_attitude &a);
+	// Roll or pitch at t_ns from the motion sensor's recent readings, with
+	// its 1-sigma; false when it has none young enough.
+	bool imuLessTilt(int axis, uint64_t t_ns, double *angle_rad, double *sigma_rad) const;
 	// pose.cpp
 	static pose::PoseSample sampleOf(const NavState &s, const Covariance &P, const pose::PoseCovariance &P_prior);
 	void pushHistory(const pose::PoseCovariance &P_prior);
@@ -210,7 +223,16 @@ private:
 	bool il_have_pos_ = false, il_have_heading_ = false;
 	uint64_t il_pos_t_ns_ = 0, il_heading_t_ns_ = 0;
 	Eigen::Vector3d il_p_e_ea_m_ = Eigen::Vector3d::Zero(), il_v_e_m_s_ = Eigen::Vector3d::Zero();
-	double il_heading_rad_ = 0, il_rot_rad_s_ = 0, il_sigma_pos_m_ = 10, il_sigma_heading_rad_ = 0.1;
+	double il_heading_rad_ = 0, il_rot_rad_s_ = 0, il_sigma_pos_m_ = 10, il_sigma_down_m_ = 15,
+	       il_sigma_heading_rad_ = 0.1;
+	// The motion sensor's last readings per axis (0 roll, 1 pitch): time,
+	// angle, 1-sigma; the newest last.
+	struct TiltReading {
+		uint64_t t_ns;
+		double angle_rad, sigma_rad;
+	};
+	std::deque<TiltReading> il_tilt_[2];
+	uint64_t last_attitude_queued_ns_ = 0;
 };
 
 } // namespace bb::fusion

@@ -64,7 +64,15 @@ struct FusionParams {
 	// Timing.
 	double delay_horizon_s = 0.4;      // the least the filter runs behind the newest IMU sample
 	double delay_horizon_max_s = 3.0;  // the most: a measurement older than this is late
-	double imu_less_tilt_sigma_rad = 0.035; // roll/pitch 1-sigma reported without an IMU
+	double imu_less_tilt_sigma_rad = 0.035; // roll/pitch 1-sigma reported without an IMU or motion sensor
+
+	// Roll and pitch from the ship's motion sensor (attitude_update.cpp).
+	double attitude_sigma_rad = 0.0035;     // default per source; see attitude_sigma_by_source
+	std::map<uint16_t, double> attitude_sigma_by_source;
+	double attitude_gate_sigma = 5.0;
+	double attitude_interval_s = 1.0;       // with an IMU: at most one reading fused per interval
+	double attitude_correlation_s = 60.0;   // how long the sensor's error lasts
+	double attitude_timeout_s = 0.5;        // without an IMU: how long a reading stands for roll and pitch
 };
 
 // Deviation for a magnetic sensor heading: linear interpolation in a table

@@ -2,8 +2,9 @@
 // Raw bytes of one NMEA input (a serial port, a UDP socket or a recorded
 // channel) -> the shared samples the filter and the overlays take: one GNSS
 // fix per receiver epoch, one heading per heading sentence, one speed
-// through water per VHW, one rate of turn per ROT, one AIS report
-// per complete AIS message. Live inputs and replay run this same code.
+// through water per VHW, one rate of turn per ROT, one roll/pitch/heave
+// per PASHR, PHTRO or attitude XDR (and a heading per PASHR that has one),
+// one AIS report per complete AIS message. Live inputs and replay run this same code.
 //
 // Time: each sentence's receive time is that of its first byte, from the
 // read's receive stamp (the driver's, back-dated to the first byte of the
@@ -35,6 +36,7 @@ struct SampleSink {
 	std::function<void(const bb_heading &)> heading;
 	std::function<void(const bb_water_speed &)> water;
 	std::function<void(const bb_rate_of_turn &)> rot;
+	std::function<void(const bb_attitude &)> attitude;
 	std::function<void(const bb_ais_report &)> ais;
 };
 
@@ -44,6 +46,9 @@ struct NmeaSamplerConfig {
 	uint64_t latency_ns = 0;
 	int max_sentence_length = 164;
 	bool require_checksum = false;
+	// The port's sign conventions (sensors.serial[].roll_positive ...):
+	// -1 turns its roll, pitch or heave into bb_attitude's.
+	float roll_sign = 1, pitch_sign = 1, heave_sign = 1;
 };
 
 class NmeaSampler
@@ -64,6 +69,7 @@ public:
 	uint64_t headings() const { return headings_; }
 	uint64_t waterSpeeds() const { return water_speeds_; }
 	uint64_t ratesOfTurn() const { return rates_of_turn_; }
+	uint64_t attitudes() const { return attitudes_; }
 
 private:
 	void sentence(const bb_nmea_sentence &s, uint64_t t_start_ns, const SampleSink &sink);
@@ -87,8 +93,8 @@ private:
 	bb_ais_assembler ais_;
 	std::map<std::string, uint64_t> by_type_;
 	std::map<int, uint64_t> ais_types_;
-	uint64_t ais_rejected_ = 0, fixes_ = 0, headings_ = 0, water_speeds_ = 0, rates_of_turn_ = 0;
-	uint32_t gnss_seq_ = 0, heading_seq_ = 0, water_seq_ = 0, rot_seq_ = 0, ais_seq_ = 0;
+	uint64_t ais_rejected_ = 0, fixes_ = 0, headings_ = 0, water_speeds_ = 0, rates_of_turn_ = 0, attitudes_ = 0;
+	uint32_t gnss_seq_ = 0, heading_seq_ = 0, water_seq_ = 0, rot_seq_ = 0, attitude_seq_ = 0, ais_seq_ = 0;
 
 	bool epoch_open_ = false;
 	bb_gnss_fix epoch_{};

@@ -56,7 +56,7 @@ public:
 
 struct PipelineStats {
 	uint64_t frames_in = 0, frames_rendered = 0, frames_dropped = 0, frames_undecodable = 0;
-	uint64_t imu_samples = 0, gnss_fixes = 0, headings = 0, water_speeds = 0, rates_of_turn = 0, ais_reports = 0;
+	uint64_t imu_samples = 0, gnss_fixes = 0, headings = 0, water_speeds = 0, rates_of_turn = 0, attitudes = 0, ais_reports = 0;
 	uint64_t frames_faded = 0, frames_without_pose = 0;
 	double pose_age_ms_max = 0, pose_age_ms_sum = 0;      // frame time - filter state time (aligned frames)
 	uint64_t pose_age_n = 0;

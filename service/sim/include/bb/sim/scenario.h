@@ -16,6 +16,7 @@ namespace bb::sim {
 
 enum class ImuNoise { kSet1, kSet2, kIcm42688p, kNone };
 enum class HeadingSentence { kThs, kHdt, kHdg };
+enum class MruSentence { kPashr, kXdr, kPhtro };
 enum class AisClass { kA, kB };
 enum class Condition { kClear, kHaze, kLowSun, kNight };
 enum class AidShape { kCan, kCone, kSphere, kPillar, kSpar };
@@ -33,6 +34,8 @@ BB_CONFIG_ENUM_TRAITS(sim::ImuNoise, {sim::ImuNoise::kSet1, "set1"}, {sim::ImuNo
 		      {sim::ImuNoise::kIcm42688p, "icm42688p"}, {sim::ImuNoise::kNone, "none"});
 BB_CONFIG_ENUM_TRAITS(sim::HeadingSentence, {sim::HeadingSentence::kThs, "ths"},
 		      {sim::HeadingSentence::kHdt, "hdt"}, {sim::HeadingSentence::kHdg, "hdg"});
+BB_CONFIG_ENUM_TRAITS(sim::MruSentence, {sim::MruSentence::kPashr, "pashr"}, {sim::MruSentence::kXdr, "xdr"},
+		      {sim::MruSentence::kPhtro, "phtro"});
 BB_CONFIG_ENUM_TRAITS(sim::AisClass, {sim::AisClass::kA, "A"}, {sim::AisClass::kB, "B"});
 BB_CONFIG_ENUM_TRAITS(sim::Condition, {sim::Condition::kClear, "clear"}, {sim::Condition::kHaze, "haze"},
 		      {sim::Condition::kLowSun, "low_sun"}, {sim::Condition::kNight, "night"});
@@ -182,6 +185,29 @@ struct SpeedLogSpec {
 	double filter_lateral_sigma_m_s = 0.2; // the recorded bridgebox.yaml's fusion.water.lateral_sigma_m_s
 };
 
+// The ship's own motion reference unit (or INS, or an autopilot's AHRS):
+// roll, pitch and heave (and with PASHR the true heading) at its rate. Its
+// error is white noise plus a slow bias per axis (first-order Gauss-Markov):
+// a motion sensor is a filter itself, and its errors last.
+struct MruSpec {
+	bool enabled = false;
+	std::string port = "mru";
+	int baud_bd = 38400;
+	MruSentence sentence = MruSentence::kPashr;
+	std::string talker = "II";         // XDR only
+	double rate_hz = 25;
+	double latency_ms = 20;
+	double sigma_deg = 0.01;           // white error of roll and pitch
+	double bias_sigma_deg = 0.03;      // the slow error's 1-sigma
+	double bias_tau_s = 60;            // and its correlation time
+	double heave_sigma_m = 0.05;
+	bool heading = false;              // PASHR: send the true heading too
+	double heading_sigma_deg = 0.1;
+	bool send_sigmas = true;           // PASHR: fill its sigma fields with the truth of the above
+	std::vector<TimeWindow> outages;
+	double filter_sigma_deg = 0;       // the recorded bridgebox.yaml's attitude_sigma_deg (0: from the errors above)
+};
+
 // The water the ship sails in: a current (set: the direction it flows
 // towards; drift: its speed) and the leeway the wind gives the hull. The
 // ship keeps its planned track over ground and heads so that its track
@@ -256,6 +282,7 @@ struct Scenario {
 	GnssSpec gnss;
 	HeadingSpec heading;
 	SpeedLogSpec speed_log;
+	MruSpec mru;
 	WaterSpec water;
 	AisSpec ais;
 	std::vector<Target> targets;

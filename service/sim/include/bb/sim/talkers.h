@@ -74,6 +74,25 @@ private:
 	Rng rng_;
 };
 
+// The ship's motion sensor: PASHR, XDR or PHTRO with roll, pitch (and
+// heave, heading) carrying white errors and a slow bias per axis.
+class MruTalker
+{
+public:
+	MruTalker(const MruSpec &spec, uint64_t seed, int64_t start_utc_ns);
+	double epochTime_s(uint64_t k) const { return (double)k / spec_.rate_hz; }
+	// The sentence for the truth at t_s (roll, pitch, heading in radians,
+	// heave in metres up).
+	std::string sentences(double t_s, double roll_rad, double pitch_rad, double heading_rad, double heave_m);
+
+private:
+	MruSpec spec_;
+	Rng rng_;
+	int64_t start_utc_ns_;
+	double bias_deg_[2] = {0, 0};
+	double last_t_s_ = -1;
+};
+
 // AIS: position and static reports of the targets, type 21 of the aids.
 class AisTalker
 {

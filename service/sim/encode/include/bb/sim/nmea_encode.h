@@ -176,4 +176,26 @@ int encodeRot(double rate_deg_min, bool valid, std::string_view talker,
 int encodeVhw(double heading_true_deg, double speed_kn, std::string_view talker, std::string &out,
 	      const NmeaStyle &style = {});
 
+// PASHR, attitude of a motion sensor or INS (Trimble/Applanix/OxTS layout):
+//   $PASHR,204132.000,10.51,T,0.39,-0.79,-0.84,0.151,0.075,0.555,1,0*hh
+// time (three decimals), true heading (kNa: empty, with its 'T' kept),
+// roll (starboard down positive), pitch (bow up), heave (up), two decimals;
+// the sigmas (kNa: empty), aiding and IMU status flags (nullopt: empty).
+struct PashrFields {
+	int64_t t_utc_ns = 0;
+	double heading_true_deg = kNa;
+	double roll_deg = 0, pitch_deg = 0, heave_m = kNa;
+	double sigma_roll_deg = kNa, sigma_pitch_deg = kNa, sigma_heading_deg = kNa;
+	std::optional<int> aiding, imu_status;
+};
+int encodePashr(const PashrFields &f, std::string &out);
+
+// XDR with two angular transducers, pitch and roll in degrees (three
+// decimals), as pypilot and Airmar send them: $APXDR,A,0.135,D,PTCH,A,3.861,D,ROLL*hh
+int encodeXdrAttitude(double pitch_deg, double roll_deg, std::string_view talker, std::string &out);
+
+// PHTRO, pitch and roll with sign letters (iXblue Octans): $PHTRO,1.25,M,2.50,T*hh
+// (M bow up / P bow down; T port up, that is starboard down / B port down).
+int encodePhtro(double pitch_deg, double roll_deg, std::string &out);
+
 } // namespace bb::sim
