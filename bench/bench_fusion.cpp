@@ -164,19 +164,34 @@ int main()
 	// A pose query 0.4 s ahead of the filter (the renderer's usual case).
 	const double pose_us = medianUs(31, 200, [&] { sink = fu.poseAt(t - 5000000ULL).heading_deg; });
 
-	// Throughput: a whole 10-minute voyage through the filter.
-	Fusion fv(p);
-	const auto w0 = std::chrono::steady_clock::now();
-	t = t0;
+	// Throughput: a whole 10-minute voyage through the filter, and the
+	// same without the GNSS consistency coasts (the peer: what they cost).
 	const int n = 200 * 600;
-	for (int k = 0; k < n; k++, t += 5000000ULL) {
-		if (k % 40 == 0)
-			fv.addGnss(feed.gnss(t));
-		if (k % 20 == 0)
-			fv.addHeading(feed.heading(t));
-		fv.addImu(feed.imu(t));
-	}
-	const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+	auto voyage = [&](const FusionParams &pv, FusionStatus *st) {
+		Fusion fv(pv);
+		const auto w0 = std::chrono::steady_clock::now();
+		uint64_t tv = t0;
+		for (int k = 0; k < n; k++, tv += 5000000ULL) {
+			if (k % 40 == 0)
+				fv.addGnss(feed.gnss(tv));
+			if (k % 20 == 0)
+				fv.addHeading(feed.heading(tv));
+			fv.addImu(feed.imu(tv));
+		}
+		*st = fv.status();
+		return std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+	};
+	// This feed's IMU is not the kinematics of its fixes (a constant 0.01
+	// m/s^2 ahead while the fixes hold 6 m/s): the coasts rightly call it
+	// SUSPECT, and a suspect filter fuses less. For their cost alone they
+	// run here with a threshold nothing reaches.
+	FusionStatus st, st_off;
+	FusionParams p_on = p;
+	p_on.gnss_consistency_threshold = 1e12;
+	const double wall = voyage(p_on, &st);
+	FusionParams p_off = p;
+	p_off.gnss_consistency_window_s = 0;
+	const double wall_off = voyage(p_off, &st_off);
 
 	std::printf("predict %.3f us\n", predict_us);
 	std::printf("predict_dense %.3f us\n", dense_us);
@@ -186,6 +201,9 @@ int main()
 	std::printf("update_heading %.3f us\n", hdg_us - copy_us);
 	std::printf("pose_at_400ms_ahead %.1f us\n", pose_us);
 	std::printf("replay_imu_samples_per_s %.0f\n", n / wall);
-	std::printf("status %s %s\n", modeName(fv.status().mode), reasonsText(fv.status().reasons).c_str());
+	std::printf("replay_imu_samples_per_s_without_consistency_coasts %.0f\n", n / wall_off);
+	std::printf("consistency_coasts_cost_ratio %.2f\n", wall / wall_off);
+	std::printf("gnss_suspect_events %llu\n", (unsigned long long)st.gnss_suspect_events);
+	std::printf("status %s %s\n", modeName(st.mode), reasonsText(st.reasons).c_str());
 	return 0;
 }

@@ -310,6 +310,10 @@ int cmdReplay(int argc, char **argv)
 			    (unsigned long long)st.water.received, (unsigned long long)st.water.fused,
 			    (unsigned long long)st.water.rejected, (unsigned long long)st.water.invalid,
 			    p.fusion().current().x(), p.fusion().current().y());
+	if (st.gnss_suspect_events > 0)
+		std::printf("GNSS suspect %llu times: fixes the inertial motion could not explain (spoofing or a "
+			    "receiver fault), not fused until they agreed again\n",
+			    (unsigned long long)st.gnss_suspect_events);
 	if (st.attitude.received > 0)
 		std::printf("motion sensor: %llu roll/pitch readings (%llu fused, %llu rejected, %llu invalid, %llu "
 			    "between fused ones)\n",

@@ -48,6 +48,20 @@ void bindFusionGnss(Binder &b, FusionGnss &c)
 		.doc("The same position repeated this long while moving: GNSS FROZEN, the fixes are rejected.");
 	b.key("accept_dead_reckoning", c.accept_dead_reckoning).def(false)
 		.doc("Fuse fixes of quality 6 (dead reckoning) and 7 (manual).");
+	b.key("consistency_window_s", c.consistency_window_s).def(30).range(0, 600).unit("s")
+		.doc("Spoofing and slow receiver faults: each fix is also tested against the inertial motion alone "
+		     "over the last half to whole of this window (free-inertial coasts of the filter); 0 turns the "
+		     "check off.");
+	b.key("consistency_threshold", c.consistency_threshold).def(30).range(5, 1000)
+		.doc("Normalised squared distance (4 degrees of freedom: horizontal position and velocity) of a fix "
+		     "from the coast above which GNSS is SUSPECT: the filter takes the coast's state and fuses no "
+		     "fix until they agree again. 30: a false alarm once in 200,000 fixes of a consistent filter.");
+	b.key("consistency_recover_s", c.consistency_recover_s).def(10).range(0, 600).unit("s")
+		.doc("Suspect GNSS is fused again after its fixes have agreed with the inertial solution ("
+		     "each inside its 99.9 % region) for this long.");
+	b.key("consistency_hold_max_s", c.consistency_hold_max_s).def(300).range(1, 86400).unit("s")
+		.doc("Suspect for this long, the receiver is believed after all (an offset it keeps): the position is "
+		     "reset to it, with the disagreement in its covariance.");
 }
 
 void bindDeviationEntry(Binder &b, DeviationEntry &c)

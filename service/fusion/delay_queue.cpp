@@ -116,6 +116,7 @@ void Fusion::processImu(const bb_imu_sample &s)
 		[this](uint64_t t) { fuseDue(t); });
 	if (!gap)
 		motion_.add((x_.v_e_ei_m_s - v0) / dt, gyro, dt);
+	stepCoasts(accel, gyro, s.hdr.t_meas_ns, gap);
 	// About the local down: the geocentric one is within 0.2 degrees of it.
 	yaw_by_gyro_rad_ -= (x_.R_e_i * (gyro - x_.b_g_rad_s)).dot(x_.p_e_ei_m.normalized()) * dt;
 	gnss_err_e_m_ *= gnssErrorDecay(dt, p_.noise.gnss_error_correlation_s);

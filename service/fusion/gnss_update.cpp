@@ -36,6 +36,10 @@ void Fusion::fuseGnss(const bb_gnss_fix &f)
 		status_.gnss.frozen++;
 		return;
 	}
+	if (!gnssConsistent(f)) {
+		status_.gnss.rejected++;
+		return;
+	}
 
 	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(f.lat_deg, f.lon_deg);
 	const Eigen::Matrix3d R_n_e = R_e_n.transpose();

@@ -28,7 +28,9 @@ void Fusion::updateStatus(uint64_t t)
 	const bool gnss_old = last_gnss_fused_ns_ == 0 || sec(t, last_gnss_fused_ns_) > p_.gnss_timeout_s;
 	const double heading_timeout_s = headingTimeout();
 	const bool heading_old = last_heading_fused_ns_ == 0 || sec(t, last_heading_fused_ns_) > heading_timeout_s;
-	if (gnss_frozen_)
+	if (gnss_suspect_since_ns_)
+		r |= kReasonGnssSuspect;
+	else if (gnss_frozen_)
 		r |= kReasonGnssFrozen;
 	else if (gnss_rejected_since_ns_ && sec(t, gnss_rejected_since_ns_) > 1.0)
 		r |= kReasonGnssRejected;

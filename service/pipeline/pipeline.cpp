@@ -291,7 +291,7 @@ overlay::FrameInput Pipeline::frameInput(uint64_t t_ns)
 		// fix it trusts, whatever the receiver last said: the panel says
 		// so (with the position sigma it prints beside it).
 		constexpr uint32_t kGnssDoubt = pose::kReasonNoGnss | pose::kReasonGnssLate |
-						pose::kReasonGnssRejected | pose::kReasonGnssFrozen;
+						pose::kReasonGnssRejected | pose::kReasonGnssFrozen | pose::kReasonGnssSuspect;
 		if (p.reasons & kGnssDoubt)
 			in.own.fix = "DR: " + pose::reasonsText(p.reasons & kGnssDoubt);
 		else

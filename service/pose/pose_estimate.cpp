@@ -32,6 +32,7 @@ std::string reasonsText(uint32_t r)
 		{kReasonGnssRejected, "GNSS REJECTED"}, {kReasonGnssFrozen, "GNSS FROZEN"},
 		{kReasonNoHeading, "HEADING LOST"},   {kReasonHeadingRejected, "HEADING REJECTED"},
 		{kReasonHeadingFrozen, "HEADING FROZEN"}, {kReasonGnssLate, "GNSS LATE"},
+		{kReasonGnssSuspect, "GNSS SUSPECT"},
 	};
 	std::string s;
 	for (const auto &n : names) {

@@ -55,6 +55,10 @@ FusionParams fusionParamsFromConfig(const Config &c)
 	p.gnss_reset_after_s = f.gnss.reset_after_s;
 	p.gnss_freeze_s = f.gnss.freeze_s;
 	p.gnss_accept_dead_reckoning = f.gnss.accept_dead_reckoning;
+	p.gnss_consistency_window_s = f.gnss.consistency_window_s;
+	p.gnss_consistency_threshold = f.gnss.consistency_threshold;
+	p.gnss_consistency_recover_s = f.gnss.consistency_recover_s;
+	p.gnss_consistency_hold_max_s = f.gnss.consistency_hold_max_s;
 
 	p.heading_sigma_rad = deg2rad(f.heading.sigma_deg);
 	for (size_t i = 0; i < c.sensors.serial.size(); i++) {

@@ -148,22 +148,42 @@ TEST(Envelope, HeadingFrozenInATurnIsDetected)
 // as the disagreement. Still not honest afterwards (docs/FUSION.md, 6a): the
 // GNSS error state is Gauss-Markov, a held jump is not, and its sigma
 // shrinks to 3.6 m within 8 s while the error stays 56 m.
-TEST(Envelope, ResetToAJumpedReceiverIsUncertain)
+TEST(Envelope, AJumpedReceiverIsSuspectNotFollowed)
 {
+	// 60 m east for 20 s: once reset to after reset_after_s (position NEES
+	// 325, then 20.7 with the disagreement in the reset's covariance); now
+	// the fixes part from the inertial coast, GNSS is SUSPECT, nothing is
+	// reset to, and the position stays the inertial one, honestly.
 	const FusionReplayResult r = run(cell("gnss-jump"));
-	EXPECT_GE(r.status.gnss_resets, 1u);
-	double sig_e_max = 0, nees = 0;
+	EXPECT_GE(r.status.gnss_suspect_events, 1u);
+	EXPECT_EQ(r.status.gnss_resets, 0u);
+	double e_max = 0, nees = 0;
 	size_t n = 0;
 	for (const auto &x : r.series)
 		if (x.t_s >= 100 && x.t_s < 160) {
-			if (x.t_s < 121)
-				sig_e_max = std::max(sig_e_max, x.sig_e_m);
+			e_max = std::max(e_max, std::hypot(x.err_n_m, x.err_e_m));
 			nees += x.nees_pos;
 			n++;
 		}
 	ASSERT_GT(n, 500u);
-	EXPECT_GE(sig_e_max, 6.0);
-	EXPECT_LE(nees / n, 150.0);
+	// This seed's receiver is 1.1 m off with 0.8 m of sigma before the
+	// jump already (NEES 4.6 at 100 s); over 6 seeds the cell's mean is 3.8.
+	EXPECT_LT(e_max, 6.0);
+	EXPECT_LE(nees / n, 12.0);
+}
+
+TEST(Envelope, ASpooferWalkingTheFixIsCaught)
+{
+	// 1 m/s north, built up over 20 s, position and velocity consistent:
+	// every fix passes the filter's own gate; the coast catches the walk
+	// within seconds and the filter goes on inertially, inside its 3 sigma,
+	// instead of tilting to follow (roll 69 % outside 3 sigma before).
+	const FusionReplayResult r = run(cell("gnss-drift-1mps"));
+	EXPECT_GE(r.status.gnss_suspect_events, 1u);
+	EXPECT_LT(outside3Sigma(r, 60, &bb::eval::FusionErrorSample::err_n_m, &bb::eval::FusionErrorSample::sig_n_m), 0.01);
+	EXPECT_LT(outside3Sigma(r, 60, &bb::eval::FusionErrorSample::err_roll_deg, &bb::eval::FusionErrorSample::sig_roll_deg),
+		  0.05);
+	EXPECT_LT(maxAbsAfter(r, 80, &bb::eval::FusionErrorSample::err_roll_deg), 0.1);
 }
 
 // Marine aiding: a 90 s GNSS outage at 10 kn on the set-2 IMU drifts to

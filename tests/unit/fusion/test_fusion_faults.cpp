@@ -65,8 +65,12 @@ TEST(FusionFaults, GnssJump100m5sIsRejected)
 	EXPECT_GE(r.status.gnss.rejected, 20u); // 5 s at 5 Hz
 	EXPECT_EQ(r.status.gnss_resets, 0u);
 	EXPECT_LT(maxAbs(values(r, 119, 135, horiz)), 3.0);
-	EXPECT_TRUE(anyReason(r, 121, 126, fusion::kReasonGnssRejected));
-	EXPECT_FALSE(anyReason(r, 140, 200, fusion::kReasonGnssRejected));
+	// The jump parts from the inertial motion: GNSS SUSPECT while it lasts
+	// and until the fixes agree again (consistency_recover_s), then fused.
+	EXPECT_GE(r.status.gnss_suspect_events, 1u);
+	EXPECT_TRUE(anyReason(r, 121, 126, fusion::kReasonGnssSuspect));
+	EXPECT_FALSE(anyReason(r, 140, 200, fusion::kReasonGnssRejected | fusion::kReasonGnssSuspect));
+
 }
 
 TEST(FusionFaults, FrozenHeadingSensorIsDetected)

@@ -253,6 +253,10 @@ struct FusionGnss {
 	double reset_after_s{};
 	double freeze_s{};
 	bool accept_dead_reckoning{};
+	double consistency_window_s{};
+	double consistency_threshold{};
+	double consistency_recover_s{};
+	double consistency_hold_max_s{};
 };
 
 struct DeviationEntry {

@@ -52,6 +52,7 @@ using pose::kReasonHeadingFrozen;
 using pose::kReasonImuGap;
 using pose::kReasonAligning;
 using pose::kReasonGnssLate;
+using pose::kReasonGnssSuspect;
 using pose::modeName;
 using pose::reasonsText;
 using pose::PoseEstimate;
@@ -66,6 +67,7 @@ struct FusionStatus {
 	SensorCounters imu, gnss, heading, water, rot, attitude;
 	uint64_t imu_gaps = 0, gnss_resets = 0;
 	uint64_t attitude_skipped = 0; // readings between two fused ones (fusion.attitude.interval_s)
+	uint64_t gnss_suspect_events = 0; // fixes the inertial coast could not explain (gnss_consistency.cpp)
 };
 
 class Fusion
@@ -111,6 +113,7 @@ private:
 	//   heading_update.cpp true and magnetic headings, their update
 	//   water_update.cpp   speed through water and the current
 	//   attitude_update.cpp roll and pitch from a motion sensor
+	//   gnss_consistency.cpp the fixes against free-inertial coasts (spoofing)
 	//   imu_less.cpp       the estimate without an IMU
 	//   pose.cpp           poseAt(): the history, or the prediction ahead
 	//   status.cpp         mode and reasons
@@ -146,6 +149,21 @@ private:
 	void fuseAttitude(const bb_attitude &a);
 	double attitudeSigma(const bb_attitude &a, double sensor_sigma_rad) const;
 	bool trueHeading(const bb_heading &h, double *psi_rad) const;
+	// gnss_consistency.cpp
+	struct Coast {
+		NavState x;
+		ErrorStateFilter kf;
+		GravityModel gravity;
+		Eigen::Vector3d gnss_err_e_m = Eigen::Vector3d::Zero();
+		uint64_t t0_ns = 0, last_ns = 0;
+	};
+	void stepCoasts(const Eigen::Vector3d &accel, const Eigen::Vector3d &gyro, uint64_t t_ns, bool gap);
+	// The normalised squared distance of a fix from a coast, and its
+	// degrees of freedom (4 with velocity, 2 without).
+	double coastNis(const Coast &c, const bb_gnss_fix &f, const Eigen::Vector3d &rate, int *dof) const;
+	// False when the fix is not to be fused: it parts from the inertial
+	// motion (the filter then takes the coast's state), or GNSS is suspect.
+	bool gnssConsistent(const bb_gnss_fix &f);
 	// imu_less.cpp
 	void imuLessGnss(const bb_gnss_fix &f);
 	void imuLessHeading(const bb_heading &h);
@@ -233,6 +251,9 @@ private:
 	};
 	std::deque<TiltReading> il_tilt_[2];
 	uint64_t last_attitude_queued_ns_ = 0;
+	std::deque<Coast> coasts_;               // oldest first
+	uint64_t gnss_suspect_since_ns_ = 0, gnss_agree_since_ns_ = 0;
+	double last_consistency_nis_ = 0;
 };
 
 } // namespace bb::fusion

@@ -41,6 +41,10 @@ struct FusionParams {
 	double gnss_timeout_s = 3.0;
 	double gnss_reset_after_s = 10.0;  // rejected this long: reset position to GNSS
 	double gnss_freeze_s = 3.0;        // identical fixes this long while moving: frozen
+	double gnss_consistency_window_s = 30.0;   // the coasts' longest age; 0: no check
+	double gnss_consistency_threshold = 30.0;  // NIS (4 dof) of a fix against a coast that makes GNSS suspect
+	double gnss_consistency_recover_s = 10.0;  // suspect until the fixes agree this long
+	double gnss_consistency_hold_max_s = 300.0; // or this long, then reset to them, as uncertain as they disagree
 	bool gnss_accept_dead_reckoning = false;
 
 	// Heading.

@@ -29,6 +29,7 @@ enum FusionReason : uint32_t {
 	kReasonImuGap = 1u << 7,         // a gap in the IMU samples in the last second
 	kReasonAligning = 1u << 8,       // waiting for IMU levelling, a fix and a heading
 	kReasonGnssLate = 1u << 9,       // fixes arrive later than the largest delay horizon
+	kReasonGnssSuspect = 1u << 10,   // fixes parted from the inertial motion (spoofing?): not fused
 };
 
 std::string reasonsText(uint32_t reasons); // "NO GNSS, HEADING FROZEN"
