@@ -169,16 +169,28 @@ int bb_nmea_framer_decode(struct bb_nmea_framer *f, const struct bb_nmea_sentenc
 	return ret;
 }
 
-/* The per-sentence entry points: split, check the address, decode. */
+/*
+ * The per-sentence entry points: split, check the address (talker +
+ * formatter, or for a proprietary sentence the whole address), decode.
+ */
+static int split_and_check(const char *s, size_t len, const char *name, int min_fields, struct nmea_fields *f)
+{
+	bb_nmea__split(s, len, f);
+	if (name[0] != 'P' || strlen(name) != 5)
+		return bb_nmea__expect(f, name, min_fields);
+	if (f->n < 1 || f->len[0] != 5 || memcmp(f->p[0], name, 5) != 0)
+		return -ENOMSG;
+	return f->n - 1 < min_fields ? -EPROTO : 0;
+}
+
 #define PARSER(name, NAME)                                                            \
 	int bb_nmea_parse_##name(const char *s, size_t len, struct bb_nmea_##name *out) \
 	{                                                                             \
 		struct nmea_fields f;                                                 \
 		if (!s || !out)                                                       \
 			return -EINVAL;                                               \
-		bb_nmea__split(s, len, &f);                                               \
-		NMEA_TRY(bb_nmea__expect(&f, #NAME, NMEA_MIN_##NAME));                    \
-		return bb_nmea__##name(&f, out);                                          \
+		NMEA_TRY(split_and_check(s, len, #NAME, NMEA_MIN_##NAME, &f));        \
+		return bb_nmea__##name(&f, out);                                      \
 	}
 
 PARSER(gga, GGA)
@@ -196,21 +208,5 @@ PARSER(ths, THS)
 PARSER(rot, ROT)
 PARSER(vhw, VHW)
 PARSER(xdr, XDR)
-
-/* Proprietary entry points: the address is the whole formatter. */
-#define PROPRIETARY_PARSER(name, NAME)                                                \
-	int bb_nmea_parse_##name(const char *s, size_t len, struct bb_nmea_##name *out) \
-	{                                                                             \
-		struct nmea_fields f;                                                 \
-		if (!s || !out)                                                       \
-			return -EINVAL;                                               \
-		bb_nmea__split(s, len, &f);                                           \
-		if (f.n < 1 || f.len[0] != 5 || memcmp(f.p[0], #NAME, 5) != 0)        \
-			return -ENOMSG;                                               \
-		if (f.n - 1 < NMEA_MIN_##NAME)                                        \
-			return -EPROTO;                                               \
-		return bb_nmea__##name(&f, out);                                      \
-	}
-
-PROPRIETARY_PARSER(pashr, PASHR)
-PROPRIETARY_PARSER(phtro, PHTRO)
+PARSER(pashr, PASHR) /* proprietary: the whole address */
+PARSER(phtro, PHTRO)

@@ -190,6 +190,7 @@ void Fusion::resetToGnss(const bb_gnss_fix &f, const Eigen::Vector3d &disagreeme
 	P.block<3, 3>(kGnssErr, kPos) -= D;
 	correlatePositionWithAttitude(P, gnssPositionModel(x_, l_i_sa_, gnss_err_e_m_).H.block<3, 3>(0, kAtt));
 	status_.gnss_resets++;
+	coasts_.clear(); // their past is not the filter's any more
 }
 
 } // namespace bb::fusion

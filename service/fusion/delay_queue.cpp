@@ -164,6 +164,12 @@ Eigen::Vector3d Fusion::rateAround(uint64_t t_ns, int *n) const
 	return sum / (double)*n;
 }
 
+double Fusion::meanRateVariance(int n) const
+{
+	const double q = p_.noise.gyro_white_rad_s_rthz;
+	return q * q / imu_period_s_ / std::max(n, 1);
+}
+
 void Fusion::fuseDue(uint64_t t_ns)
 {
 	while (!pending_.empty() && pending_.begin()->first <= t_ns) {

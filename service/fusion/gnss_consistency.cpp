@@ -34,8 +34,10 @@ void Fusion::stepCoasts(const Eigen::Vector3d &accel, const Eigen::Vector3d &gyr
 {
 	if (p_.gnss_consistency_window_s <= 0)
 		return;
-	if (gap) {
-		coasts_.clear(); // across a gap the coast has no readings to carry it
+	// Across a gap the coast has no readings to carry it; one that missed
+	// samples (the filter re-aligned meanwhile) is not the filter's past.
+	if (gap || (!coasts_.empty() && sec(t_ns, coasts_.back().last_ns) > p_.imu_gap_s)) {
+		coasts_.clear();
 		return;
 	}
 	for (Coast &c : coasts_) {

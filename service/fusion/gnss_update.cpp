@@ -105,7 +105,7 @@ void Fusion::fuseGnss(const bb_gnss_fix &f)
 		const Eigen::Vector2d y(f.vel_ned_m_s[0] - v_pred_n.x(), f.vel_ned_m_s[1] - v_pred_n.y());
 		const Eigen::Matrix<double, 2, kStates> Hv_n = (R_n_e * vm.H).topRows<2>();
 		const double sv2 = p_.gnss_velocity_sigma_m_s * p_.gnss_velocity_sigma_m_s;
-		const double sw2 = p_.noise.gyro_white_rad_s_rthz * p_.noise.gyro_white_rad_s_rthz / imu_period_s_ / n_rate;
+		const double sw2 = meanRateVariance(n_rate);
 		const Eigen::Matrix3d L_n = R_n_e * x_.R_e_i * skew(l_i_sa_);
 		const Eigen::Matrix2d R =
 			Eigen::Matrix2d(Eigen::Vector2d(sv2, sv2).asDiagonal()) + sw2 * (L_n * L_n.transpose()).topLeftCorner<2, 2>();

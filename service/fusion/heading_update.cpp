@@ -115,7 +115,7 @@ void Fusion::fuseRateOfTurn(const bb_rate_of_turn &r)
 	Eigen::Matrix<double, 1, 1> y, R;
 	y(0) = r.rot_rad_s - m.h(0);
 	// The reading's own noise and what is left of the gyros' in the mean rate.
-	const double sw2 = p_.noise.gyro_white_rad_s_rthz * p_.noise.gyro_white_rad_s_rthz / imu_period_s_ / n_rate;
+	const double sw2 = meanRateVariance(n_rate);
 	R(0) = p_.rot_sigma_rad_s * p_.rot_sigma_rad_s + sw2;
 	StateVector dx;
 	double nis;

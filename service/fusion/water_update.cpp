@@ -39,7 +39,7 @@ void Fusion::fuseWaterSpeed(const bb_water_speed &w)
 	const MeasurementModel<2> m = waterVelocityModel(x_, rate, l_i_sl_, R_i_b, current_ne_m_s_);
 	const MeasurementModel<2> mid = waterVelocityModel(x_, rate, l_i_sR_, R_i_b, current_ne_m_s_);
 	// What is left of the gyro noise in the lever arm's velocity, in R.
-	const double sw2 = p_.noise.gyro_white_rad_s_rthz * p_.noise.gyro_white_rad_s_rthz / imu_period_s_ / n_rate;
+	const double sw2 = meanRateVariance(n_rate);
 	const double ls = l_i_sl_.norm(), lm = l_i_sR_.norm();
 	const double sl2 = p_.water_speed_sigma_m_s * p_.water_speed_sigma_m_s + sw2 * ls * ls;
 	StateVector dx;

@@ -119,3 +119,15 @@ set_tests_properties(run_replay_out_identity PROPERTIES LABELS "replay;gl" TIMEO
 if(CMAKE_CROSSCOMPILING)
   set_tests_properties(run_replay_out_identity PROPERTIES DISABLED TRUE)
 endif()
+# Under the sanitizers: GCC 12's LeakSanitizer reads the main thread's
+# dynamic TLS (Mesa, FFmpeg and their dlopen'ed modules: 40 blocks) and on
+# some builds of this tree meets a slot whose range is garbage
+# ("DTLS 40 at 0x3223-0x1800004325"): its tracer crashes with SIGSEGV at
+# exit after the test has passed (LSAN_OPTIONS=verbosity=1 shows it;
+# use_tls=0 instead reports 13 "leaks" inside glibc's dl-open, GDAL, glib
+# and libsrt). Address and undefined-behaviour checks stay on; the leak
+# check of the GL path is off for this one test.
+if(BB_SANITIZE)
+  set_tests_properties(run_replay_out_identity PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()

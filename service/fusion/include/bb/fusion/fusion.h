@@ -141,6 +141,9 @@ private:
 	// The gyro rate around t_ns and the readings it is the mean of (0: none
 	// near, an IMU gap).
 	Eigen::Vector3d rateAround(uint64_t t_ns, int *n) const;
+	// The variance per axis of the gyros' white noise left in such a mean
+	// of n readings (rad^2/s^2): what a lever arm or a rate model adds to R.
+	double meanRateVariance(int n) const;
 	void fuseHeading(const bb_heading &h);
 	double headingSigma(const bb_heading &h) const;
 	void fuseWaterSpeed(const bb_water_speed &w);
