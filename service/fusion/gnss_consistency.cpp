@@ -64,13 +64,14 @@ void Fusion::stepCoasts(const Eigen::Vector3d &accel, const Eigen::Vector3d &gyr
 	}
 }
 
-double Fusion::coastNis(const Coast &c, const bb_gnss_fix &f, const Eigen::Vector3d &rate, int *dof) const
+double Fusion::fixNis(const NavState &x, const Covariance &P, const Eigen::Vector3d &gnss_err_e_m,
+		      const bb_gnss_fix &f, const Eigen::Vector3d &rate, int *dof) const
 {
 	const Eigen::Matrix3d R_n_e = rotationEcefFromNed(f.lat_deg, f.lon_deg).transpose();
 	const double sigma_h = horizontalSigma(f, p_.gnss_uere_m);
 	const double sbh = std::min(p_.noise.gnss_error_sigma_m, sigma_h);
 	const double wh2 = whiteVariance(sigma_h, sbh);
-	const MeasurementModel<3> pm = gnssPositionModel(c.x, l_i_sa_, c.gnss_err_e_m);
+	const MeasurementModel<3> pm = gnssPositionModel(x, l_i_sa_, gnss_err_e_m);
 	// Horizontal only (the fix put at the predicted height): the vertical
 	// of a fix is its noisiest axis, and a spoofer has no reason to move it.
 	const Eigen::Vector3d z_at_h = geodeticToEcef({f.lat_deg, f.lon_deg, ecefToGeodetic(pm.h).h_m});
@@ -84,7 +85,7 @@ double Fusion::coastNis(const Coast &c, const bb_gnss_fix &f, const Eigen::Vecto
 	// receiver is tested on its position alone).
 	*dof = 2;
 	if (!std::isnan(f.vel_ned_m_s[0]) && !std::isnan(f.vel_ned_m_s[1])) {
-		const MeasurementModel<3> vm = gnssVelocityModel(c.x, rate, l_i_sa_);
+		const MeasurementModel<3> vm = gnssVelocityModel(x, rate, l_i_sa_);
 		const Eigen::Vector3d v_pred_n = R_n_e * vm.h;
 		y(2) = f.vel_ned_m_s[0] - v_pred_n.x();
 		y(3) = f.vel_ned_m_s[1] - v_pred_n.y();
@@ -93,7 +94,7 @@ double Fusion::coastNis(const Coast &c, const bb_gnss_fix &f, const Eigen::Vecto
 		*dof = 4;
 	}
 	const int m = *dof;
-	const Eigen::MatrixXd S = H.topRows(m) * c.kf.P * H.topRows(m).transpose() + R.topLeftCorner(m, m);
+	const Eigen::MatrixXd S = H.topRows(m) * P * H.topRows(m).transpose() + R.topLeftCorner(m, m);
 	const Eigen::VectorXd ym = y.head(m);
 	return ym.dot(S.ldlt().solve(ym));
 }
@@ -110,12 +111,6 @@ bool Fusion::gnssConsistent(const bb_gnss_fix &f)
 		// Suspect: the filter is the coast now. Fixes count as agreeing
 		// again when they have all been explainable by it for
 		// consistency_recover_s; until then nothing is fused or reset to.
-		Coast self;
-		self.x = x_;
-		self.kf = kf_;
-		self.gnss_err_e_m = gnss_err_e_m_;
-		int dof;
-		const double nis = coastNis(self, f, rate, &dof);
 		// A receiver that stays off for long (an offset it keeps) is
 		// believed in the end, as uncertain as the disagreement (resetToGnss).
 		if (sec(f.hdr.t_meas_ns, gnss_suspect_since_ns_) >= p_.gnss_consistency_hold_max_s) {
@@ -128,6 +123,8 @@ bool Fusion::gnssConsistent(const bb_gnss_fix &f)
 			last_gnss_fused_ns_ = f.hdr.t_meas_ns;
 			return false;
 		}
+		int dof;
+		const double nis = fixNis(x_, kf_.P, gnss_err_e_m_, f, rate, &dof);
 		// Each fix inside the 99.9 % region (chi-square 18.5 with 4 degrees
 		// of freedom, 13.8 with 2): a tighter one would be broken by chance
 		// within seconds (50 fixes all inside their 95 % region: 8 %).
@@ -154,8 +151,7 @@ bool Fusion::gnssConsistent(const bb_gnss_fix &f)
 	if (!c || c->x.t_ns != x_.t_ns)
 		return true;
 	int dof;
-	const double nis = coastNis(*c, f, rate, &dof);
-	last_consistency_nis_ = nis;
+	const double nis = fixNis(c->x, c->kf.P, c->gnss_err_e_m, f, rate, &dof);
 	// The threshold is for 4 degrees of freedom; for 2, the one with the same
 	// false-alarm rate: the chi-square tails are e^(-x/2) (1 + x/2) for 4
 	// and e^(-x/2) for 2 (30 with 4 is 24.5 with 2, both 5e-6).

@@ -137,9 +137,7 @@ HeadingTalker::HeadingTalker(const HeadingSpec &spec, uint64_t seed)
 std::string HeadingTalker::sentences(double t_s, double heading_true_rad, double rot_rad_s, double *reported_true_deg)
 {
 	double deg = rad2deg(wrapTwoPi(heading_true_rad)) + spec_.sigma_deg * rng_.normal();
-	bool frozen = false;
-	for (const TimeWindow &w : spec_.freezes)
-		frozen = frozen || (t_s >= w.start_s && t_s < w.start_s + w.duration_s);
+	const bool frozen = inAnyWindow(spec_.freezes, t_s);
 	if (frozen && last_deg_ >= 0)
 		deg = last_deg_;
 	deg = std::fmod(deg + 360.0, 360.0);

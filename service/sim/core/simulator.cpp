@@ -449,9 +449,7 @@ private:
 		case Ev::kImuSample: {
 			own_.advanceTo(t);
 			const Eigen::Vector3d p_s_si(s_.imu.p_s_si_m[0], s_.imu.p_s_si_m[1], s_.imu.p_s_si_m[2]);
-			bool gap = false;
-			for (const TimeWindow &w : s_.imu.gaps)
-				gap = gap || (t >= w.start_s && t < w.start_s + w.duration_s);
+			const bool gap = inAnyWindow(s_.imu.gaps, t);
 			ImuSampleTruth it;
 			// In a gap the chip stops (a bus fault): no packet, the truth goes on.
 			std::vector<uint8_t> scratch;
@@ -500,9 +498,7 @@ private:
 			TruthHeading h{};
 			h.t_mono_ns = e.t_ns;
 			h.true_deg = rad2deg(own_.truth().heading_rad);
-			bool dead = false;
-			for (const TimeWindow &w : s_.heading.outages)
-				dead = dead || (t >= w.start_s && t < w.start_s + w.duration_s);
+			const bool dead = inAnyWindow(s_.heading.outages, t);
 			if (!dead) {
 				const std::string text =
 					heading_->sentences(t, own_.truth().heading_rad, own_.truth().rot_rad_s, &h.reported_true_deg);
@@ -515,9 +511,7 @@ private:
 		}
 		case Ev::kSpeedLog: {
 			own_.advanceTo(t);
-			bool dead = false;
-			for (const TimeWindow &w : s_.speed_log.outages)
-				dead = dead || (t >= w.start_s && t < w.start_s + w.duration_s);
+			const bool dead = inAnyWindow(s_.speed_log.outages, t);
 			if (!dead) {
 				// Through the water at the transducer, along the heading's
 				// horizontal direction.
@@ -536,9 +530,7 @@ private:
 		}
 		case Ev::kMru: {
 			own_.advanceTo(t);
-			bool dead = false;
-			for (const TimeWindow &w : s_.mru.outages)
-				dead = dead || (t >= w.start_s && t < w.start_s + w.duration_s);
+			const bool dead = inAnyWindow(s_.mru.outages, t);
 			if (!dead) {
 				const ShipTruth &st = own_.truth();
 				if (!have_mru_h0_) {

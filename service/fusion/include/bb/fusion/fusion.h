@@ -161,9 +161,11 @@ private:
 		uint64_t t0_ns = 0, last_ns = 0;
 	};
 	void stepCoasts(const Eigen::Vector3d &accel, const Eigen::Vector3d &gyro, uint64_t t_ns, bool gap);
-	// The normalised squared distance of a fix from a coast, and its
+	// The normalised squared distance of a fix from a state (a coast's, or
+	// the filter's own while GNSS is suspect) with its covariance, and its
 	// degrees of freedom (4 with velocity, 2 without).
-	double coastNis(const Coast &c, const bb_gnss_fix &f, const Eigen::Vector3d &rate, int *dof) const;
+	double fixNis(const NavState &x, const Covariance &P, const Eigen::Vector3d &gnss_err_e_m,
+		      const bb_gnss_fix &f, const Eigen::Vector3d &rate, int *dof) const;
 	// False when the fix is not to be fused: it parts from the inertial
 	// motion (the filter then takes the coast's state), or GNSS is suspect.
 	bool gnssConsistent(const bb_gnss_fix &f);
@@ -256,7 +258,6 @@ private:
 	uint64_t last_attitude_queued_ns_ = 0;
 	std::deque<Coast> coasts_;               // oldest first
 	uint64_t gnss_suspect_since_ns_ = 0, gnss_agree_since_ns_ = 0;
-	double last_consistency_nis_ = 0;
 };
 
 } // namespace bb::fusion

@@ -104,6 +104,15 @@ struct TimeWindow {
 	double duration_s = 0;
 };
 
+// Whether t_s falls in one of the windows (outages, freezes, gaps).
+inline bool inAnyWindow(const std::vector<TimeWindow> &windows, double t_s)
+{
+	for (const TimeWindow &w : windows)
+		if (t_s >= w.start_s && t_s < w.start_s + w.duration_s)
+			return true;
+	return false;
+}
+
 // A GNSS position jump: the receiver reports positions offset by this much.
 struct GnssJump {
 	double start_s = 0, duration_s = 0;
