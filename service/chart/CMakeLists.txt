@@ -14,7 +14,8 @@ add_library(bb_chart STATIC
   charted_aids.cpp
   feature_read.cpp
   gdal_capture.cpp
-  light_attach.cpp)
+  light_attach.cpp
+  light_text.cpp)
 target_include_directories(bb_chart PUBLIC include)
 # bb_config for ChartedAid (charted_aids.h), bb_core for the earth radii.
 target_link_libraries(bb_chart PUBLIC bb_config PRIVATE bb_core PkgConfig::GDAL bb_build_flags)

@@ -7,6 +7,7 @@ bb_add_gtest(chart_errors SOURCES test_chart_errors.cpp LIBS bb_chart)
 bb_add_gtest(chart_update_damage SOURCES test_chart_update_damage.cpp LIBS bb_chart)
 bb_add_gtest(chart_catalog SOURCES test_chart_catalog.cpp LIBS bb_chart)
 bb_add_gtest(chart_index SOURCES test_chart_index.cpp LIBS bb_chart)
+bb_add_gtest(chart_light_text SOURCES test_light_text.cpp LIBS bb_chart)
 # White-box: the light attachment is internal to bb_chart.
 bb_add_gtest(chart_lights SOURCES test_chart_lights.cpp LIBS bb_chart)
 target_include_directories(chart_lights PRIVATE ${PROJECT_SOURCE_DIR}/service/chart)
