@@ -38,5 +38,19 @@ echo
 echo "== the simulated camera under each condition"
 "$bb" contact-sheet "$scenario" --out "$out/contact-sheet.png" --times 5,60,110
 echo
+# The second voyage is placed in a real chart: the simulator builds its
+# buoys, beacons, lights and shores from the NOAA cell in tests/data/enc and
+# sails the RTZ route there; the box replays it with the same route.
+cb="$top/config/scenarios/commencement-bay.yaml"
+cb_out="$out/commencement-bay"
+mkdir -p "$cb_out"
+rm -f "$cb_out"/overlay-*.png
+echo "== a voyage in a real chart: $cb"
+"$bb" check-scenario "$cb"
+"$bb" sim "$cb" --out "$cb_out/commencement-bay.mcap"
+"$bb" replay "$cb_out/commencement-bay.mcap" --out "$cb_out" --still-every 20 \
+	--route "$top/tests/data/routes/commencement-bay-inbound.rtz"
+cat "$cb_out/summary.txt"
+echo
 echo "demo output in $out: overlay.mp4, overlay-*.png, summary.txt, fusion/ (plots, summary.md),"
-echo "contact-sheet.png, sample-voyage.mcap"
+echo "contact-sheet.png, sample-voyage.mcap; commencement-bay/ (the voyage in the NOAA chart)"

@@ -17,11 +17,13 @@ namespace bb::app {
 
 namespace {
 
-// Load a scenario or print every error (file:line:col: key: reason).
+// Load a scenario and the route and chart files it names, or print every
+// error (file:line:col: key: reason).
 bool loadScenario(const std::string &path, sim::Scenario *s, std::string *text)
 {
 	std::vector<ConfigError> errors;
-	if (cfg::readTextFile(path, text, errors) < 0 || sim::loadScenarioString(*text, path, *s, errors) < 0) {
+	if (cfg::readTextFile(path, text, errors) < 0 || sim::loadScenarioString(*text, path, *s, errors) < 0 ||
+	    sim::loadScenarioFiles(*s, path, errors) < 0) {
 		for (const ConfigError &e : errors)
 			std::cerr << e.format() << "\n";
 		return false;
@@ -108,8 +110,12 @@ int cmdCheckScenario(int argc, char **argv)
 	std::string text;
 	if (!loadScenario(argv[1], &s, &text))
 		return kExitBadInput;
-	std::printf("%s: ok (%s, %.0f s, %zu cameras, %zu aids, %zu targets)\n", argv[1], s.name.c_str(), s.duration_s,
-		    s.cameras.size(), s.aids.size(), s.targets.size());
+	size_t shore_points = 0;
+	for (const sim::ShoreSpec &sh : s.shores)
+		shore_points += sh.points.size();
+	std::printf("%s: ok (%s, %.0f s, %zu cameras, %zu aids, %zu targets, %zu shores of %zu points)\n", argv[1],
+		    s.name.c_str(), s.duration_s, s.cameras.size(), s.aids.size(), s.targets.size(), s.shores.size(),
+		    shore_points);
 	return kExitOk;
 }
 

@@ -59,6 +59,12 @@ bb_add_golden(check_scenario_far_buoy ARGS "check-scenario|{INPUT}"
   STDERR_MATCH "bad-buoy-far.yaml:11:5: aids.0.: is [0-9]+ km from the world origin")
 bb_add_golden(check_scenario_sample ARGS "check-scenario|{INPUT}"
   INPUT ${PROJECT_SOURCE_DIR}/config/scenarios/sample-voyage.yaml)
+# A scenario built from a real ENC cell and an RTZ route (docs/SIMULATOR.md).
+bb_add_golden(check_scenario_commencement ARGS "check-scenario|{INPUT}"
+  INPUT ${PROJECT_SOURCE_DIR}/config/scenarios/commencement-bay.yaml)
+bb_add_golden(check_scenario_bad_chart ARGS "check-scenario|{INPUT}"
+  INPUT ${PROJECT_SOURCE_DIR}/tests/data/scenarios/bad-chart.yaml EXPECT_RC 2
+  STDERR_MATCH "bad-chart.yaml:10:18: own_ship.route_from_id: .*commencement-bay-inbound.rtz has no waypoint 9 with a leg after it.*bad-chart.yaml:12:9: chart.path: .*US5XX00M.000")
 # The decoders on real receiver logs, as JSON Lines (docs/NMEA.md, docs/AIS.md).
 bb_add_golden(nmea_decode_skytraq ARGS "nmea-decode|{INPUT}"
   INPUT ${PROJECT_SOURCE_DIR}/tests/data/nmea-gpsd/skytraq-PX1172RH_DS.log

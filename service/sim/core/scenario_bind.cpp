@@ -60,8 +60,16 @@ void bindOwnShip(Binder &b, OwnShip &c)
 	b.key("beam_m", c.beam_m).def(c.beam_m).range(1, 80).unit("m").doc("Beam.");
 	b.key("draft_m", c.draft_m).def(c.draft_m).range(0.3, 30).unit("m")
 		.doc("Draft: the keel (ship frame z = 0) is this far below the waterline.");
-	b.list("route", c.route, bindWaypoint).required().maxItems(1000)
-		.doc("Waypoints, at least two; the ship starts at the first, on course to the second.");
+	b.list("route", c.route, bindWaypoint).maxItems(1000)
+		.doc("Waypoints, at least two; the ship starts at the first, on course to the second. "
+		     "Give this or route_file.");
+	b.key("route_file", c.route_file).def(c.route_file)
+		.doc("An RTZ or GPX route file (relative to the scenario's folder) to sail instead of route: its "
+		     "waypoints, at the middle of each leg's planned speed window (docs/SIMULATOR.md).");
+	b.key("route_from_id", c.route_from_id).def(c.route_from_id).range(0, 1e15)
+		.doc("With route_file: start at the waypoint with this id (RTZ id; GPX: its place from 1); 0: the first.");
+	b.key("route_speed_kn", c.route_speed_kn).def(c.route_speed_kn).range(0.5, 40).unit("kn")
+		.doc("With route_file: the speed on legs for which the file gives none.");
 	b.key("max_rate_of_turn_deg_s", c.max_rate_of_turn_deg_s).def(c.max_rate_of_turn_deg_s).range(0.05, 10)
 		.unit("deg/s").doc("Rate of turn in the turns at waypoints.");
 	b.key("rot_ramp_s", c.rot_ramp_s).def(c.rot_ramp_s).range(0.5, 60).unit("s")
@@ -320,6 +328,27 @@ void bindShore(Binder &b, ShoreSpec &c)
 	b.key("height_m", c.height_m).def(c.height_m).range(0.5, 500).unit("m").doc("Height of the land.");
 }
 
+void bindChartedAis(Binder &b, ChartedAis &c)
+{
+	b.key("name", c.name).required().check(cfg::isNonEmpty, "a non-empty name").doc("The aid's name in the chart (OBJNAM).");
+	b.key("mmsi", c.mmsi).required().range(100000000, 999999999).doc("Its AIS AtoN MMSI: it also sends type 21.");
+}
+
+void bindChart(Binder &b, ChartSpec &c)
+{
+	b.key("path", c.path).def(c.path)
+		.doc("An S-57 ENC base cell (.000; the updates beside it are applied), relative to the scenario's "
+		     "folder: its buoys and beacons become aids, its COALNE and SLCONS lines shores. \"\": none.");
+	b.key("radius_m", c.radius_m).def(c.radius_m).range(100, 50000).unit("m")
+		.doc("Only the chart's objects within this distance of the origin are simulated.");
+	b.key("region", c.region).def(c.region).doc("IALA region of the lateral marks when the cell has no M_NSYS.");
+	b.key("land_height_m", c.land_height_m).def(c.land_height_m).range(0.5, 500).unit("m")
+		.doc("Height of the coastline where the chart gives none.");
+	b.key("aids", c.aids).def(c.aids).doc("Take the chart's buoys and beacons.");
+	b.key("shores", c.shores).def(c.shores).doc("Take the chart's coastline and shoreline constructions.");
+	b.list("ais", c.ais, bindChartedAis).maxItems(200).doc("Chart aids that also report on AIS (type 21).");
+}
+
 void bindVisual(Binder &b, VisualSpec &c)
 {
 	b.key("condition", c.condition).def(c.condition).doc("clear, haze (fog), low_sun (glitter), night (lights only).");
@@ -367,6 +396,7 @@ void bindScenario(Binder &b, Scenario &c)
 	b.list("targets", c.targets, bindTarget).maxItems(200).doc("Other ships (with or without AIS) and SAR aircraft.");
 	b.list("aids", c.aids, bindAid).maxItems(2000).doc("Buoys and beacons.");
 	b.list("shores", c.shores, bindShore).maxItems(100).doc("Shorelines.");
+	b.section("chart", c.chart, bindChart).doc("An ENC cell the aids and shores are taken from (besides aids and shores).");
 	b.section("visual", c.visual, bindVisual).doc("Light, weather and sea.");
 }
 

@@ -36,7 +36,13 @@ public:
 	{
 		if (std::abs(s_.origin[0]) > 89.0)
 			error("origin", "latitude " + num(s_.origin[0]) + " deg is outside -89..89");
-		route("own_ship.route", s_.own_ship.route);
+		if (s_.own_ship.route_file.empty())
+			route("own_ship.route", s_.own_ship.route);
+		else if (!s_.own_ship.route.empty())
+			error("own_ship.route", "give either route or route_file, not both");
+		for (const char *k : {"own_ship.route_file", "own_ship.route_from_id", "chart.path", "chart.ais"})
+			if (given(k))
+				s_.key_pos[k] = {pos_.at(k).line, pos_.at(k).column};
 		for (size_t i = 0; i < s_.cameras.size(); i++)
 			camera("cameras[" + std::to_string(i) + "]", s_.cameras[i]);
 		rotation("imu.R_s_imu", s_.imu.R_s_imu);
@@ -94,6 +100,11 @@ public:
 				if (parseLightCharacter(a.light_character, &lc, &why) < 0)
 					error(p + ".light", why);
 			}
+		}
+		for (size_t i = 0; i < s_.chart.ais.size(); i++) {
+			const std::string p = "chart.ais[" + std::to_string(i) + "].mmsi";
+			if (!mmsis.insert(s_.chart.ais[i].mmsi).second)
+				error(p, "MMSI " + std::to_string(s_.chart.ais[i].mmsi) + " is used twice");
 		}
 		for (size_t i = 0; i < s_.shores.size(); i++) {
 			const std::string p = "shores[" + std::to_string(i) + "]";
@@ -264,10 +275,16 @@ int loadScenarioString(const std::string &text, const std::string &name, Scenari
 int loadScenarioFile(const std::string &path, Scenario &out, std::vector<ConfigError> &errors)
 {
 	std::string text;
-	const int ret = cfg::readTextFile(path, &text, errors);
+	int ret = cfg::readTextFile(path, &text, errors);
 	if (ret < 0)
 		return ret;
-	return loadScenarioString(text, path, out, errors);
+	Scenario s;
+	ret = loadScenarioString(text, path, s, errors);
+	if (ret == 0)
+		ret = loadScenarioFiles(s, path, errors);
+	if (ret == 0)
+		out = std::move(s);
+	return ret;
 }
 
 std::string scenarioReferenceMarkdown()

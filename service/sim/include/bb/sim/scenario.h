@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -82,7 +83,12 @@ struct ShipMotionSpec {
 
 struct OwnShip {
 	double length_m = 200, beam_m = 32, draft_m = 12;
-	std::vector<Waypoint> route;      // at least 2
+	std::vector<Waypoint> route;      // at least 2 (from route_file when that is given)
+	// An RTZ or GPX route file (relative to the scenario's folder) that
+	// gives the route instead (docs/SIMULATOR.md, "Charts and route files").
+	std::string route_file;
+	int64_t route_from_id = 0;        // start at the waypoint with this id; 0: the first
+	double route_speed_kn = 8;        // on legs for which the file gives no speed
 	double max_rate_of_turn_deg_s = 0.6;
 	double rot_ramp_s = 6;            // time to build up the rate of turn
 	double acceleration_m_s2 = 0.05;  // speed changes at waypoints
@@ -295,6 +301,23 @@ struct ShoreSpec {
 	double height_m = 15;
 };
 
+// An S-57 ENC cell the world is built from (docs/SIMULATOR.md, "Charts and
+// route files"): its buoys and beacons become aids, its coastline and
+// shoreline constructions shores.
+struct ChartedAis {
+	std::string name;                  // the aid's chart name (OBJNAM)
+	int64_t mmsi = 0;                  // its AIS AtoN MMSI (type 21)
+};
+
+struct ChartSpec {
+	std::string path;                  // the .000 cell (updates beside it applied); "" none
+	double radius_m = 4000;            // only what lies within this distance of the origin
+	Region region = Region::kA;        // lateral marks when the cell does not say (M_NSYS)
+	double land_height_m = 8;          // coastline whose height the chart does not give
+	bool aids = true, shores = true;
+	std::vector<ChartedAis> ais;       // chart aids that also send AIS type 21
+};
+
 struct VisualSpec {
 	Condition condition = Condition::kClear;
 	double visibility_m = 20000;
@@ -324,13 +347,28 @@ struct Scenario {
 	std::vector<Target> targets;
 	std::vector<AidSpec> aids;
 	std::vector<ShoreSpec> shores;
+	ChartSpec chart;
 	VisualSpec visual;
+	// Line and column of the keys loadScenarioFiles() reports errors on
+	// ("chart.path", "own_ship.route_file", ...), set by the loader.
+	std::map<std::string, std::array<int, 2>> key_pos;
 };
 
 // Load and check a scenario file (0, or -EINVAL / -errno with @errors).
 int loadScenarioFile(const std::string &path, Scenario &out, std::vector<ConfigError> &errors);
 int loadScenarioString(const std::string &text, const std::string &name, Scenario &out,
 		       std::vector<ConfigError> &errors);
+
+/**
+ * loadScenarioFiles() - read the files a loaded scenario names: the own-ship
+ * route from own_ship.route_file, the aids and shores of chart.path (paths
+ * relative to @scenario_path's folder). Nothing is done for a scenario that
+ * names neither. loadScenarioFile() calls it; loadScenarioString() does no
+ * file I/O, so that a recorded scenario loads without its files.
+ * Return: 0, or -EINVAL with @errors naming the scenario file, the key and
+ * the route's or chart's own error (its file, line or record).
+ */
+int loadScenarioFiles(Scenario &s, const std::string &scenario_path, std::vector<ConfigError> &errors);
 
 // "2026-06-01T12:00:00Z" -> ns since 1970; false if not a valid UTC time.
 bool parseUtc(const std::string &s, int64_t *t_utc_ns);
