@@ -40,7 +40,8 @@ echo "== the simulated camera under each condition"
 echo
 # The second voyage is placed in a real chart: the simulator builds its
 # buoys, beacons, lights and shores from the NOAA cell in tests/data/enc and
-# sails the RTZ route there; the box replays it with the same route.
+# sails the RTZ route there; its simulated ECDIS sends that route (WPL, RTE)
+# and the box, given no route file, follows the route the ECDIS sends.
 cb="$top/config/scenarios/commencement-bay.yaml"
 cb_out="$out/commencement-bay"
 mkdir -p "$cb_out"
@@ -48,8 +49,7 @@ rm -f "$cb_out"/overlay-*.png
 echo "== a voyage in a real chart: $cb"
 "$bb" check-scenario "$cb"
 "$bb" sim "$cb" --out "$cb_out/commencement-bay.mcap"
-"$bb" replay "$cb_out/commencement-bay.mcap" --out "$cb_out" --still-every 20 \
-	--route "$top/tests/data/routes/commencement-bay-inbound.rtz"
+"$bb" replay "$cb_out/commencement-bay.mcap" --out "$cb_out" --still-every 20
 cat "$cb_out/summary.txt"
 echo
 echo "demo output in $out: overlay.mp4, overlay-*.png, summary.txt, fusion/ (plots, summary.md),"

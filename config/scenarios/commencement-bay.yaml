@@ -4,7 +4,7 @@
 # coastline and shoreline constructions from the cell, and own ship sails the
 # test route tests/data/routes/commencement-bay-inbound.rtz from waypoint 4
 # ("Foss approach") at the middle of each leg's planned speed window; the box
-# is given the same cell and route, so one chart drives the simulated camera
+# is given the same cell, and the route by the simulated ECDIS (RTE/WPL), so one chart drives the simulated camera
 # and the overlay. An outbound AIS ship passes to port, a tug on AIS and
 # radar and a skiff on radar only cross ahead, a SAR aircraft crosses at
 # 300 m, one charted buoy also sends AIS type 21 and a virtual AIS aid marks
@@ -79,6 +79,14 @@ radar:
   tracks:
     - {target: SKIFF}
     - {target: TUG BRIX}
+
+# The ECDIS sends the route (WPL, RTE) every 10 s and the leg (RMB) each
+# second: the box, given no route file, follows the route it sends.
+ecdis:
+  enabled: true
+  port: ecdis
+  baud: 4800
+  route_id: CB-INBOUND
 
 # World frame: east/north of the origin (waypoint 4). Own ship steers 124 deg
 # for waypoint 5, 1.1 km ahead.

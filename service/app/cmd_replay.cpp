@@ -14,6 +14,7 @@
 #include <bb/ingest/recording_router.h>
 #include <bb/log/channels.h>
 #include <bb/pipeline/replay.h>
+#include <bb/route/ecdis_route.h>
 #include <bb/route/route_io.h>
 #include <bb/time.h>
 
@@ -356,6 +357,13 @@ int cmdReplay(int argc, char **argv)
 			    (unsigned long long)st.attitude.rejected, (unsigned long long)st.attitude.invalid,
 			    (unsigned long long)st.attitude_skipped);
 	std::printf("targets: %llu AIS reports\n", (unsigned long long)p.stats().ais_reports);
+	const route::EcdisRouteCounters &ec = p.ecdisRoute().counters();
+	if (ec.waypoints + ec.route_sentences + ec.rejected > 0)
+		std::printf("ECDIS: %llu WPL, %llu RTE, %llu routes (%s), %llu rejected, %llu incomplete\n",
+			    (unsigned long long)ec.waypoints, (unsigned long long)ec.route_sentences,
+			    (unsigned long long)ec.routes,
+			    p.routeFromFile() ? "not followed: a route file is loaded" : "followed",
+			    (unsigned long long)ec.rejected, (unsigned long long)ec.incomplete);
 	mcap::printDamage(stdout, reader);
 
 	int rc = mcap::recordingExitCode(reader, scan.messages, ret);

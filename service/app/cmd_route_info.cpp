@@ -38,7 +38,7 @@ void printRoute(const std::string &path, const Route &r)
 {
 	const RouteGeometry g(r);
 	std::printf("file: %s\n", path.c_str());
-	std::printf("format: %s %s\n", r.format == RouteFormat::kRtz ? "RTZ" : "GPX", r.format_version.c_str());
+	std::printf("format: %s %s\n", r.format == RouteFormat::kRtz ? "RTZ" : r.format == RouteFormat::kGpx ? "GPX" : "NMEA", r.format_version.c_str());
 	std::printf("name: %s\n", r.name.c_str());
 	for (const std::string &n : r.notes)
 		std::printf("note: %s\n", n.c_str());

@@ -19,7 +19,7 @@ void bindSerialPort(Binder &b, SerialPortConfig &c)
 	b.key("role", c.role).def(InputRole::kGnss)
 		.doc("What the port carries: gnss (position, velocity, time), heading (gyro or satellite compass), ais "
 		     "(VDM/VDO), log (speed log: VHW), mru (motion reference unit or INS: PASHR, XDR pitch/roll, PHTRO), "
-		     "radar (ARPA tracked targets: TTM, TLL, OSD, RSD), mixed (a multiplexer; each sentence goes to the decoder of its type).");
+		     "radar (ARPA tracked targets: TTM, TLL, OSD, RSD), ecdis (the route: WPL, RTE, RMB), mixed (a multiplexer; each sentence goes to the decoder of its type).");
 	b.key("latency_ms", c.latency_ms).def(110).range(0, 2000).unit("ms")
 		.doc("Measurement latency of the talker, subtracted from the receive time of each sentence "
 		     "(t_meas = t_rx - latency). Measure it against PPS.");

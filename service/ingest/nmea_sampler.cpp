@@ -124,6 +124,11 @@ void NmeaSampler::sentence(const bb_nmea_sentence &s, uint64_t t_start_ns, const
 	bb_radar_target rt;
 	if (bb_nmea_radar_target_from(&m, t_start_ns, cfg_.latency_ns, &rt) == 0)
 		return emit(rt, radar_seq_, radar_targets_, sink.radar);
+	if (m.type == BB_NMEA_WPL || m.type == BB_NMEA_RTE || m.type == BB_NMEA_RMB) {
+		if (sink.route)
+			sink.route(m, t_start_ns);
+		return;
+	}
 	gnssMessage(m, t_start_ns, sink);
 }
 

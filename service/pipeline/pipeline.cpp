@@ -6,6 +6,7 @@
 #include <bb/core/geodesy.h>
 #include <bb/fusion/fusion_params.h>
 #include <bb/nav/target_table.h>
+#include <bb/route/ecdis_route.h>
 #include <bb/route/route_tracker.h>
 
 #include <Eigen/Dense>
@@ -191,6 +192,7 @@ Pipeline::Pipeline(const Config &cfg, std::unique_ptr<FrameRenderer> renderer)
 {
 	fusion_ = std::make_unique<fusion::Fusion>(fusion::fusionParamsFromConfig(cfg_));
 	nav_ = std::make_unique<nav::TargetTable>();
+	ecdis_ = std::make_unique<route::EcdisRoute>();
 	nav::NavDisplayParams np;
 	np.ais_max_range_m = cfg_.overlays.ais_max_range_m;
 	np.cpa_caution_m = cfg_.overlays.cpa_caution_m;
@@ -232,6 +234,7 @@ Pipeline::Pipeline(const Config &cfg, std::unique_ptr<FrameRenderer> renderer)
 	input_sinks_.nmea.radar = [this](const bb_radar_target &r) {
 		nav_->addRadar(r, {radar_own_lat_deg_, radar_own_lon_deg_, radar_own_heading_deg_});
 	};
+	input_sinks_.nmea.route = [this](const bb_nmea_message &m, uint64_t t_ns) { ecdisSentence(m, t_ns); };
 	input_sinks_.imu = [this](const bb_imu_sample *s, int n) {
 		for (int i = 0; i < n; i++)
 			fusion_->addImu(s[i]);
@@ -289,6 +292,38 @@ void Pipeline::setPalette(int palette)
 }
 
 void Pipeline::setRoute(const route::Route &r)
+{
+	route_from_file_ = true;
+	followRoute(r);
+}
+
+void Pipeline::ecdisSentence(const bb_nmea_message &m, uint64_t t_ns)
+{
+	switch (m.type) {
+	case BB_NMEA_WPL:
+		ecdis_->addWaypoint(m.wpl.id, m.wpl.lat_deg, m.wpl.lon_deg);
+		break;
+	case BB_NMEA_RTE: {
+		const bb_nmea_rte &r = m.rte;
+		std::vector<std::string> ids(r.waypoint, r.waypoint + std::min<int>(r.nwaypoints, BB_NMEA_RTE_MAX));
+		ecdis_->addRouteSentence(r.total, r.number, r.mode == 'w', r.route_id, ids);
+		break;
+	}
+	case BB_NMEA_RMB:
+		if (m.rmb.valid && std::isfinite(m.rmb.xte_m))
+			// RMB's steer is the direction to steer: 'L' when the ship is
+			// to starboard of the track (RouteStatus: > 0 to starboard).
+			ecdis_->steering(m.rmb.dest_id, m.rmb.steer == 'L' ? m.rmb.xte_m : -m.rmb.xte_m, t_ns);
+		break;
+	default:
+		return;
+	}
+	route::Route r;
+	if (!route_from_file_ && ecdis_->take(&r))
+		followRoute(r);
+}
+
+void Pipeline::followRoute(const route::Route &r)
 {
 	route_ = std::make_unique<route::RouteTracker>(r);
 	const route::RouteGeometry &g = route_->geometry();

@@ -7,7 +7,7 @@
 find_package(LibXml2 REQUIRED)
 add_library(bb_route STATIC
   route_error.cpp route_xml.cpp number.cpp rtz_reader.cpp gpx_reader.cpp route_file.cpp
-  leg_path.cpp route_geometry.cpp route_tracker.cpp)
+  leg_path.cpp route_geometry.cpp route_tracker.cpp ecdis_route.cpp)
 target_include_directories(bb_route PUBLIC include)
 # Its headers are C++17 (string_view): so are its users, wherever they are built.
 target_compile_features(bb_route PUBLIC cxx_std_17)

@@ -4,6 +4,8 @@
 // reads them from the default-constructed struct being bound.
 #include "scenario_bind.h"
 
+#include <cctype>
+
 namespace bb::sim {
 
 using cfg::Binder;
@@ -300,6 +302,32 @@ void bindRadar(Binder &b, RadarSpec &c)
 		     "in this list, from 1.");
 }
 
+bool isNmeaId(const std::string &s)
+{
+	if (s.empty() || s.size() > 24)
+		return false;
+	for (char ch : s)
+		if (!std::isalnum((unsigned char)ch) && ch != '_' && ch != '-')
+			return false;
+	return true;
+}
+
+void bindEcdis(Binder &b, EcdisSpec &c)
+{
+	b.key("enabled", c.enabled).def(c.enabled).doc("Simulate an ECDIS sending own ship's route (WPL, RTE) and leg (RMB).");
+	b.key("port", c.port).def(c.port).check(cfg::isIdentifier, cfg::kIdentifierDoc).doc("Serial port name.");
+	b.key("baud", c.baud_bd).def(c.baud_bd).oneOf({4800, 9600, 38400}).unit("Bd").doc("Line rate.");
+	b.key("talker", c.talker).def(c.talker).check(isTalker, "two upper-case letters").doc("Talker id.");
+	b.key("route_interval_s", c.route_interval_s).def(c.route_interval_s).range(1, 600).unit("s")
+		.doc("The whole route (every WPL, then the RTE group) this often, from t = 0.");
+	b.key("rmb_interval_s", c.rmb_interval_s).def(c.rmb_interval_s).range(0.1, 60).unit("s")
+		.doc("The leg steered (RMB) this often.");
+	b.key("latency_ms", c.latency_ms).def(c.latency_ms).range(0, 5000).unit("ms")
+		.doc("Measurement to first byte (also the recorded port's latency_ms).");
+	b.key("route_id", c.route_id).def(c.route_id).check(isNmeaId, "1 to 24 letters, digits, '_' or '-'")
+		.doc("The RTE route id; waypoints are sent as WP<n>, n from 1 along own_ship's route.");
+}
+
 void bindAid(Binder &b, AidSpec &c)
 {
 	b.key("name", c.name).required().check(cfg::isNonEmpty, "a non-empty name").doc("Name (chart, AIS).");
@@ -393,6 +421,7 @@ void bindScenario(Binder &b, Scenario &c)
 	b.section("water", c.water, bindWater).doc("Current and leeway.");
 	b.section("ais", c.ais, bindAis).doc("The AIS transponder (AIVDM).");
 	b.section("radar", c.radar, bindRadar).doc("The radar's tracked targets (NMEA 0183 TTM, ARPA).");
+	b.section("ecdis", c.ecdis, bindEcdis).doc("An ECDIS sending own ship's route (NMEA 0183 WPL, RTE, RMB).");
 	b.list("targets", c.targets, bindTarget).maxItems(200).doc("Other ships (with or without AIS) and SAR aircraft.");
 	b.list("aids", c.aids, bindAid).maxItems(2000).doc("Buoys and beacons.");
 	b.list("shores", c.shores, bindShore).maxItems(100).doc("Shorelines.");

@@ -212,6 +212,7 @@ private:
 		use(s_.mru.enabled, s_.mru.port, s_.mru.baud_bd, "mru");
 		use(s_.ais.enabled, s_.ais.port, s_.ais.baud_bd, "ais");
 		use(s_.radar.enabled, s_.radar.port, s_.radar.baud_bd, "radar");
+		use(s_.ecdis.enabled, s_.ecdis.port, s_.ecdis.baud_bd, "ecdis");
 	}
 
 	Scenario &s_;

@@ -29,7 +29,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock; // wall time for the statistics only
 
-enum class Ev { kImuSample, kFifoRead, kGnss, kHeading, kAisTarget, kAisStatic, kAisAid, kFrame, kTruthTick, kSpeedLog, kMru, kRadar };
+enum class Ev { kImuSample, kFifoRead, kGnss, kHeading, kAisTarget, kAisStatic, kAisAid, kFrame, kTruthTick, kSpeedLog, kMru, kRadar, kEcdisRoute, kEcdisRmb };
 
 struct Event {
 	uint64_t t_ns;
@@ -115,6 +115,8 @@ std::string installationYaml(const Scenario &s, const WorldScene &scene)
 		port(s.ais.port, s.ais.baud_bd, InputRole::kAis, 0);
 	if (s.radar.enabled)
 		port(s.radar.port, s.radar.baud_bd, InputRole::kRadar, (int)std::lround(s.radar.latency_ms));
+	if (s.ecdis.enabled)
+		port(s.ecdis.port, s.ecdis.baud_bd, InputRole::kEcdis, (int)std::lround(s.ecdis.latency_ms));
 	c.sensors.imu.enabled = s.imu.enabled;
 	c.sensors.imu.odr_hz = s.imu.odr_hz;
 	c.sensors.imu.accel_range_g = s.imu.accel_range_g;
@@ -234,6 +236,7 @@ public:
 private:
 	double simTime(uint64_t t_ns) const { return (double)(t_ns - o_.t0_mono_ns) / 1e9; }
 	uint64_t monoTime(double t_s) const { return o_.t0_mono_ns + (uint64_t)std::llround(t_s * 1e9); }
+	static uint64_t latency(double ms) { return (uint64_t)std::llround(ms * 1e6); }
 
 	void push(uint64_t t_ns, Ev kind, uint64_t index = 0) { events_.push({t_ns, kind, index, seq_++}); }
 	void emit(uint64_t t_write_ns, uint16_t channel, uint64_t log_time_ns, std::string data)
@@ -309,6 +312,16 @@ private:
 				for (size_t i = 0; i < s_.targets.size(); i++)
 					if (s_.targets[i].name == tr.target)
 						radar_targets_.push_back(i);
+		}
+		if (s_.ecdis.enabled) {
+			ecdis_line_ = port(s_.ecdis.port, s_.ecdis.baud_bd, "ecdis");
+			std::vector<Geodetic> wps;
+			for (const Waypoint &w : s_.own_ship.route)
+				wps.push_back(w.at.geodetic ? Geodetic{w.at.lat_deg, w.at.lon_deg, 0}
+							    : world_.geodeticFromWorld(Eigen::Vector3d(w.at.east_m, w.at.north_m, 0)));
+			for (Geodetic &g : wps)
+				g.h_m = 0;
+			ecdis_ = std::make_unique<EcdisTalker>(s_.ecdis, wps);
 		}
 		if (s_.imu.enabled) {
 			imu_ = std::make_unique<ImuSim>(s_.imu, s_.seed);
@@ -400,6 +413,10 @@ private:
 		}
 		if (radar_ && !radar_targets_.empty())
 			push(monoTime(radar_->turnTime_s(1)), Ev::kRadar, 1);
+		if (ecdis_) {
+			push(monoTime(0), Ev::kEcdisRoute, 0);
+			push(monoTime(s_.ecdis.rmb_interval_s), Ev::kEcdisRmb, 1);
+		}
 		for (size_t c = 0; c < cams_.size(); c++)
 			push(frameMid(c, 0), Ev::kFrame, c << 32);
 	}
@@ -600,6 +617,18 @@ private:
 			push(monoTime(radar_->turnTime_s(e.index + 1)), Ev::kRadar, e.index + 1);
 			break;
 		}
+		case Ev::kEcdisRoute:
+			ecdis_line_->send(e.t_ns + latency(s_.ecdis.latency_ms), ecdis_->routeSentences());
+			push(monoTime((double)(e.index + 1) * s_.ecdis.route_interval_s), Ev::kEcdisRoute, e.index + 1);
+			break;
+		case Ev::kEcdisRmb: {
+			own_.advanceTo(t);
+			const ShipTruth &st = own_.truth();
+			ecdis_line_->send(e.t_ns + latency(s_.ecdis.latency_ms),
+					  ecdis_->rmb(Geodetic{st.ref.lat_deg, st.ref.lon_deg, 0}, st.v_n_m_s.head<2>()));
+			push(monoTime((double)(e.index + 1) * s_.ecdis.rmb_interval_s), Ev::kEcdisRmb, e.index + 1);
+			break;
+		}
 		case Ev::kAisStatic:
 			ais_line_->send(e.t_ns, ais_->targetStatic(s_.targets[e.index]));
 			st_.ais_messages++;
@@ -703,6 +732,8 @@ private:
 	UartLine *gnss_line_ = nullptr, *heading_line_ = nullptr, *ais_line_ = nullptr, *log_line_ = nullptr;
 	UartLine *mru_line_ = nullptr, *radar_line_ = nullptr;
 	std::unique_ptr<RadarTalker> radar_;
+	UartLine *ecdis_line_ = nullptr;
+	std::unique_ptr<EcdisTalker> ecdis_;
 	std::vector<size_t> radar_targets_; // radar.tracks as target indices
 	std::unique_ptr<SpeedLogTalker> speed_log_;
 	std::unique_ptr<MruTalker> mru_;

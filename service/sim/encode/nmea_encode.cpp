@@ -476,3 +476,59 @@ int encodeTll(const TllFields &f, std::string_view talker, std::string &out)
 }
 
 } // namespace bb::sim
+
+namespace bb::sim {
+
+int encodeWpl(double lat_deg, double lon_deg, std::string_view id, std::string_view talker, std::string &out)
+{
+	if (!validTalker(talker) || id.empty() || !validTargetName(id))
+		return -EINVAL;
+	if (std::isnan(lat_deg) || std::isnan(lon_deg) || badValue(lat_deg) || badValue(lon_deg) ||
+	    std::fabs(lat_deg) > 90 || std::fabs(lon_deg) > 180)
+		return -ERANGE;
+	NmeaBuilder b('$', address(talker, "WPL"));
+	appendLatLon(b, lat_deg, 2, 4, 'N', 'S');
+	appendLatLon(b, lon_deg, 3, 4, 'E', 'W');
+	b.text(id);
+	return b.finish(out);
+}
+
+int encodeRte(int total, int number, bool working, std::string_view route_id,
+	      const std::vector<std::string> &ids, std::string_view talker, std::string &out)
+{
+	if (!validTalker(talker) || total < 1 || total > 99 || number < 1 || number > total ||
+	    !validTargetName(route_id) || ids.empty())
+		return -EINVAL;
+	NmeaBuilder b('$', address(talker, "RTE"));
+	b.integer(total, 1).integer(number, 1).letter(working ? 'w' : 'c').text(route_id);
+	for (const std::string &id : ids) {
+		if (id.empty() || !validTargetName(id))
+			return -EINVAL;
+		b.text(id);
+	}
+	const int ret = b.finish(out);
+	return ret == -ERANGE ? -E2BIG : ret; // longer than a sentence may be
+}
+
+int encodeRmb(const RmbFields &f, std::string_view talker, std::string &out)
+{
+	if (!validTalker(talker) || !validTargetName(f.origin_id) || !validTargetName(f.dest_id))
+		return -EINVAL;
+	for (double v : {f.xte_m, f.range_m, f.bearing_deg, f.closing_m_s, f.dest_lat_deg, f.dest_lon_deg})
+		if (badValue(v))
+			return -ERANGE;
+	if (std::isnan(f.dest_lat_deg) || std::isnan(f.dest_lon_deg) || std::fabs(f.dest_lat_deg) > 90 ||
+	    std::fabs(f.dest_lon_deg) > 180 || f.range_m < 0)
+		return -ERANGE;
+	NmeaBuilder b('$', address(talker, "RMB"));
+	b.letter('A').fixed(std::fabs(f.xte_m) / kNm_m, 3); // 1.9 m: 2 decimals would be 18.5 m steps
+	b.letter(std::isnan(f.xte_m) ? 0 : f.xte_m > 0 ? 'L' : 'R');
+	b.text(f.origin_id).text(f.dest_id);
+	appendLatLon(b, f.dest_lat_deg, 2, 4, 'N', 'S');
+	appendLatLon(b, f.dest_lon_deg, 3, 4, 'E', 'W');
+	b.fixed(f.range_m / kNm_m, 2).fixed(wrapRounded(f.bearing_deg, 1, 360), 1);
+	b.fixed(f.closing_m_s / kKnot_m_s, 1).letter(f.arrived ? 'A' : 'V').letter('A');
+	return b.finish(out);
+}
+
+} // namespace bb::sim

@@ -112,7 +112,7 @@ TEST(ConfigErrors, NotInTheAllowedSet)
 	expectFileErrors("bad-not-in-set.yaml",
 			 {{6, 13, "sensors.serial[0].baud", std::string("4801 is not one of ") + kBaudRates + " Bd"},
 			  {7, 15, "sensors.serial[0].parity", "'Even' is not one of none, even, odd (did you mean 'even'?)"},
-			  {8, 13, "sensors.serial[0].role", "'compass' is not one of gnss, heading, ais, log, mru, radar, mixed"},
+			  {8, 13, "sensors.serial[0].role", "'compass' is not one of gnss, heading, ais, log, mru, radar, ecdis, mixed"},
 			  {10, 20, "sensors.imu.accel_range_g", "3 is not one of 2, 4, 8, 16 g"},
 			  {12, 14, "sensors.camera.backend",
 			   "'v4l' is not one of v4l2, libcamera, replay, none (did you mean 'v4l2'?)"}});

@@ -10,6 +10,7 @@
 #include <bb/log/mcap_reader.h>
 #include <bb/pipeline/pipeline.h>
 #include <bb/route/route_io.h>
+#include <bb/route/ecdis_route.h>
 #include <bb/route/route_tracker.h>
 #include <bb/sim/scenario.h>
 
@@ -92,4 +93,73 @@ TEST(PipelineRoute, TrackerFollowsTheSimulatedShipAndThePanelShowsIt)
 	EXPECT_EQ(panel_with_pose, with_pose);
 	EXPECT_EQ(panel_without_pose, 0);
 	EXPECT_LT(xte_max_m, 10.0);
+}
+
+TEST(PipelineRoute, WithoutARouteFileTheRouteTheEcdisSendsIsFollowed)
+{
+	// The simulated ECDIS sends the voyage's own route as WPL + RTE every
+	// 10 s and RMB each second on its own port (role ecdis).
+	const std::string out = simulateSampleVoyage("ecdis", 30, [](sim::Scenario &s) {
+		s.ecdis.enabled = true;
+		s.ecdis.route_id = "CANAL";
+	});
+	mcap::Reader reader;
+	ASSERT_EQ(reader.open(out), 0);
+	Voyage voyage;
+	ASSERT_TRUE(voyage.open(reader));
+	auto stub = std::make_unique<StubRenderer>();
+	StubRenderer *r = stub.get();
+	pipeline::Pipeline p(voyage.cfg, std::move(stub));
+	int with_pose = 0, panel_with_pose = 0;
+	double xte_max_m = 0, ecdis_xte_diff_max_m = 0;
+	EXPECT_EQ(voyage.run(reader, p, [&](uint64_t) {
+		if (!p.lastOverlay().world_symbols || !p.routeTracker())
+			return;
+		with_pose++;
+		panel_with_pose += hasText(r->lists.back(), "ROUTE CANAL") && hasText(r->lists.back(), "WP2");
+		const route::RouteStatus &st = p.routeTracker()->status();
+		EXPECT_TRUE(st.valid);
+		xte_max_m = std::max(xte_max_m, std::fabs(st.xte_m));
+		// The ECDIS's own XTE (RMB, of the true position) and ours (of
+		// the fused one) agree within the position errors.
+		if (std::isfinite(p.ecdisRoute().ecdisXte_m()))
+			ecdis_xte_diff_max_m =
+				std::max(ecdis_xte_diff_max_m, std::fabs(p.ecdisRoute().ecdisXte_m() - st.xte_m));
+	}), 0);
+	unlink(out.c_str());
+	const route::EcdisRouteCounters &c = p.ecdisRoute().counters();
+	std::printf("%d frames with a pose and the ECDIS route, |XTE| max %.2f m, ECDIS vs ours %.2f m; "
+		    "%llu WPL, %llu RTE, %llu routes\n",
+		    with_pose, xte_max_m, ecdis_xte_diff_max_m, (unsigned long long)c.waypoints,
+		    (unsigned long long)c.route_sentences, (unsigned long long)c.routes);
+	EXPECT_FALSE(p.routeFromFile());
+	EXPECT_EQ(c.waypoints, 3u * 3u); // 3 waypoints at t = 0, 10, 20 s
+	EXPECT_EQ(c.route_sentences, 3u);
+	EXPECT_EQ(c.routes, 1u); // the same route each time: taken once
+	EXPECT_EQ(c.rejected, 0u);
+	ASSERT_NE(p.routeTracker(), nullptr);
+	EXPECT_EQ(p.routeTracker()->route().format, route::RouteFormat::kNmea);
+	EXPECT_EQ(p.routeTracker()->route().waypoints.size(), 3u);
+	EXPECT_GT(with_pose, 300);
+	EXPECT_EQ(panel_with_pose, with_pose);
+	EXPECT_LT(xte_max_m, 10.0);
+	EXPECT_LT(ecdis_xte_diff_max_m, 10.0);
+	EXPECT_EQ(p.ecdisRoute().destination(), "WP2");
+}
+
+TEST(PipelineRoute, ARouteFileWinsOverTheEcdis)
+{
+	const std::string out = simulateSampleVoyage("ecdis-file", 12, [](sim::Scenario &s) { s.ecdis.enabled = true; });
+	mcap::Reader reader;
+	ASSERT_EQ(reader.open(out), 0);
+	Voyage voyage;
+	ASSERT_TRUE(voyage.open(reader));
+	pipeline::Pipeline p(voyage.cfg, std::make_unique<StubRenderer>());
+	p.setRoute(sampleRoute());
+	EXPECT_EQ(voyage.run(reader, p, [&](uint64_t) {}), 0);
+	unlink(out.c_str());
+	EXPECT_TRUE(p.routeFromFile());
+	EXPECT_EQ(p.ecdisRoute().counters().route_sentences, 2u);
+	EXPECT_EQ(p.ecdisRoute().counters().routes, 0u);
+	EXPECT_EQ(p.routeTracker()->route().format, route::RouteFormat::kRtz);
 }

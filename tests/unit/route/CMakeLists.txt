@@ -4,3 +4,4 @@ bb_add_gtest(route_geometry SOURCES test_route_geometry.cpp LIBS bb_route Geogra
 bb_add_gtest(route_tracker SOURCES test_route_tracker.cpp LIBS bb_route)
 bb_add_gtest(route_fuzz SOURCES test_route_fuzz.cpp LIBS bb_route)
 bb_add_gtest(route_config SOURCES test_route_config.cpp LIBS bb_config)
+bb_add_gtest(route_ecdis SOURCES test_ecdis_route.cpp LIBS bb_route)

@@ -40,10 +40,10 @@ enum class Parity { kNone, kEven, kOdd };
 BB_CONFIG_ENUM_TRAITS(Parity, {Parity::kNone, "none"}, {Parity::kEven, "even"}, {Parity::kOdd, "odd"});
 
 // What an NMEA input carries; decides which decoders see its sentences.
-enum class InputRole { kGnss, kHeading, kAis, kLog, kMru, kRadar, kMixed };
+enum class InputRole { kGnss, kHeading, kAis, kLog, kMru, kRadar, kEcdis, kMixed };
 BB_CONFIG_ENUM_TRAITS(InputRole, {InputRole::kGnss, "gnss"}, {InputRole::kHeading, "heading"},
 		      {InputRole::kAis, "ais"}, {InputRole::kLog, "log"}, {InputRole::kMru, "mru"},
-		      {InputRole::kRadar, "radar"}, {InputRole::kMixed, "mixed"});
+		      {InputRole::kRadar, "radar"}, {InputRole::kEcdis, "ecdis"}, {InputRole::kMixed, "mixed"});
 
 // The sign conventions of a motion sensor's roll, pitch and heave, per port:
 // makers differ, and a sign wrong is a horizon tilted the wrong way.

@@ -39,6 +39,9 @@ struct SampleSink {
 	std::function<void(const bb_attitude &)> attitude;
 	std::function<void(const bb_ais_report &)> ais;
 	std::function<void(const bb_radar_target &)> radar; // TTM, TLL
+	// The route an ECDIS sends (WPL, RTE) and the leg it steers (RMB), as
+	// decoded, with the time the sentence's first byte arrived.
+	std::function<void(const bb_nmea_message &, uint64_t t_rx_ns)> route;
 };
 
 struct NmeaSamplerConfig {

@@ -34,6 +34,7 @@ class TargetTable;
 namespace bb::route {
 struct Route;
 class RouteTracker;
+class EcdisRoute;
 } // namespace bb::route
 
 namespace bb::pipeline {
@@ -102,7 +103,14 @@ public:
 	// @r must have loaded (route::parseRoute() returned 0). From the next
 	// frame on, the route tracker is updated with each frame's fused
 	// position and COG and its status goes into FrameInput::route.
+	// Without one, the route an ECDIS sends on an input (RTE/WPL) is
+	// followed as soon as it is complete, and replaced when it changes
+	// (docs/ROUTE.md, "The route from the ECDIS"); with one, the ECDIS's
+	// is only counted.
 	void setRoute(const route::Route &r);
+	// What the ECDIS sent (its route, the leg it steers, counters).
+	const route::EcdisRoute &ecdisRoute() const { return *ecdis_; }
+	bool routeFromFile() const { return route_from_file_; }
 	// The tracker (nullptr without a route): its status of the last frame.
 	const route::RouteTracker *routeTracker() const { return route_.get(); }
 	const PipelineStats &stats() const { return st_; }
@@ -116,6 +124,8 @@ private:
 	int renderAndEmit(const uint8_t *rgb, int w, int h, uint64_t t_ns);
 	overlay::FrameInput frameInput(uint64_t t_ns);
 	void routeInput(overlay::FrameInput *in);
+	void ecdisSentence(const bb_nmea_message &m, uint64_t t_ns);
+	void followRoute(const route::Route &r);
 
 	Config cfg_;
 	std::unique_ptr<FrameRenderer> renderer_;
@@ -139,6 +149,8 @@ private:
 	uint64_t last_heading_t_ns_ = 0;
 	double rot_deg_s_ = 0;
 	std::unique_ptr<route::RouteTracker> route_;
+	bool route_from_file_ = false;
+	std::unique_ptr<route::EcdisRoute> ecdis_;
 	// Each leg's centre and limit lines, computed once by setRoute().
 	std::vector<std::vector<overlay::OverlayGeoPoint>> leg_track_, leg_port_, leg_starboard_;
 };

@@ -26,7 +26,7 @@ enum class LegGeometry : uint8_t {
 // "loxodrome" / "orthodrome".
 const char *legGeometryName(LegGeometry g);
 
-enum class RouteFormat : uint8_t { kRtz, kGpx };
+enum class RouteFormat : uint8_t { kRtz, kGpx, kNmea }; // kNmea: RTE/WPL from an ECDIS (ecdis_route.h)
 
 struct Waypoint {
 	int64_t id = 0;       // RTZ waypoint id (unique); GPX: the 1-based index

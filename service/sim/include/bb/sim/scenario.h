@@ -278,6 +278,20 @@ struct RadarSpec {
 	std::vector<RadarTrack> tracks;    // the targets it tracks; TTM number = place in this list + 1
 };
 
+// An ECDIS sending own ship's route (WPL for each waypoint, then the RTE
+// group) every route_interval_s and the leg it steers (RMB) every
+// rmb_interval_s.
+struct EcdisSpec {
+	bool enabled = false;
+	std::string port = "ecdis";
+	int baud_bd = 4800;
+	std::string talker = "EC";
+	double route_interval_s = 10;
+	double rmb_interval_s = 1;
+	double latency_ms = 0;
+	std::string route_id = "ROUTE";
+};
+
 struct AidSpec {
 	std::string name;
 	int64_t mmsi = 0;                  // 0: charted only, no AIS (type 21)
@@ -344,6 +358,7 @@ struct Scenario {
 	WaterSpec water;
 	AisSpec ais;
 	RadarSpec radar;
+	EcdisSpec ecdis;
 	std::vector<Target> targets;
 	std::vector<AidSpec> aids;
 	std::vector<ShoreSpec> shores;

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace bb::sim {
 
@@ -114,6 +115,25 @@ private:
 	RadarSpec spec_;
 	Rng rng_;
 	int64_t start_utc_ns_;
+};
+
+// An ECDIS: own ship's planned route as WPL + RTE, and the leg it steers
+// (RMB) with the cross-track error of the true position.
+class EcdisTalker
+{
+public:
+	EcdisTalker(const EcdisSpec &spec, std::vector<Geodetic> waypoints);
+	// Every WPL, then the RTE group (as many ids a sentence as fit).
+	std::string routeSentences() const;
+	// The RMB for own ship at @own moving at @v_ne_m_s (over ground); the
+	// leg advances when own ship passes the perpendicular at its end.
+	std::string rmb(const Geodetic &own, const Eigen::Vector2d &v_ne_m_s);
+	static std::string waypointId(size_t i) { return "WP" + std::to_string(i + 1); }
+
+private:
+	EcdisSpec spec_;
+	std::vector<Geodetic> wps_;
+	size_t leg_ = 0;
 };
 
 // AIS: position and static reports of the targets, type 21 of the aids.

@@ -24,6 +24,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 #include <string_view>
 
 namespace bb::sim {
@@ -235,5 +236,36 @@ struct TllFields {
 	bool reference = false;
 };
 int encodeTll(const TllFields &f, std::string_view talker, std::string &out);
+
+// WPL, a waypoint's position (4 minute decimals, 0.2 m), in the layout
+// drivers/nmea/decode_route.c reads:
+//   $ECWPL,4716.8900,N,12226.2800,W,WP4*hh
+// @id: at most 24 characters, no ',' '*' '$' '!' '\\'. -EINVAL for a bad
+// talker or id, -ERANGE for a position off the globe.
+int encodeWpl(double lat_deg, double lon_deg, std::string_view id, std::string_view talker, std::string &out);
+
+// RTE, one sentence of a route's waypoint ids:
+//   $ECRTE,2,1,c,INBOUND,WP1,WP2,WP3*hh
+// @total sentences, this one @number (1-based, <= total, <= 99), @working
+// 'w' (from the waypoint last passed) else 'c' (the complete route).
+// -EINVAL for bad numbers or ids, -E2BIG when the sentence would exceed
+// 82 characters (send fewer ids in each).
+int encodeRte(int total, int number, bool working, std::string_view route_id,
+	      const std::vector<std::string> &ids, std::string_view talker, std::string &out);
+
+// RMB, the leg the ECDIS steers:
+//   $ECRMB,A,0.010,L,WP4,WP5,4716.5600,N,12225.5600,W,0.52,124.0,5.0,V,A*hh
+// status A, XTE (NM, 3 decimals; the side to steer: L when the ship is to
+// starboard of the track), origin and destination ids, the destination,
+// its range (NM, 2 decimals) and true bearing (1 decimal), the closing
+// speed (kn, 1 decimal), arrival A/V, mode A.
+struct RmbFields {
+	double xte_m = kNa;          // > 0: own ship to starboard of the track (steer L)
+	std::string_view origin_id, dest_id;
+	double dest_lat_deg = kNa, dest_lon_deg = kNa; // required
+	double range_m = kNa, bearing_deg = kNa, closing_m_s = kNa;
+	bool arrived = false;
+};
+int encodeRmb(const RmbFields &f, std::string_view talker, std::string &out);
 
 } // namespace bb::sim
