@@ -41,14 +41,14 @@ BuoyShape shapeNamed(const std::string &s, BuoyShape fallback)
 
 } // namespace
 
-Rgb lightRgb(LightColour c)
+Rgb lightRgb(core::LightColour c)
 {
 	switch (c) {
-	case LightColour::kRed: return {1.0f, 0.12f, 0.08f};
-	case LightColour::kGreen: return {0.15f, 1.0f, 0.35f};
-	case LightColour::kYellow: return {1.0f, 0.85f, 0.2f};
-	case LightColour::kBlue: return {0.3f, 0.45f, 1.0f};
-	case LightColour::kWhite: break;
+	case core::LightColour::kRed: return {1.0f, 0.12f, 0.08f};
+	case core::LightColour::kGreen: return {0.15f, 1.0f, 0.35f};
+	case core::LightColour::kYellow: return {1.0f, 0.85f, 0.2f};
+	case core::LightColour::kBlue: return {0.3f, 0.45f, 1.0f};
+	case core::LightColour::kWhite: break;
 	}
 	return {1.0f, 0.97f, 0.9f};
 }
@@ -115,9 +115,9 @@ Aid aidAppearance(const AidSpec &spec, uint32_t id, const Eigen::Vector3d &p_w_m
 	}
 	a.shape = shapeNamed(spec.shape, shape);
 	if (!spec.light_character.empty()) {
-		LightCharacter lc;
+		core::LightSignal lc;
 		std::string why;
-		if (parseLightCharacter(spec.light_character, &lc, &why) == 0) {
+		if (core::parseLightCharacter(spec.light_character, &lc, &why) == 0) {
 			a.light.present = true;
 			a.light.colour = lightRgb(lc.colour);
 			a.light.height_m = (float)spec.height_m * 1.35f + 0.4f;

@@ -7,7 +7,7 @@
 
 #include <bb/config/yaml_document.h>
 #include <bb/core/geodesy.h>
-#include <bb/sim/light_character.h>
+#include <bb/core/light_character.h>
 
 #include <Eigen/Dense>
 
@@ -89,9 +89,9 @@ public:
 			if (a.virtual_aid && a.mmsi == 0)
 				error(p + ".virtual", "a virtual aid exists only on AIS: give it an mmsi");
 			if (!a.light_character.empty()) {
-				LightCharacter lc;
+				core::LightSignal lc;
 				std::string why;
-				if (parseLightCharacter(a.light_character, &lc, &why) < 0)
+				if (core::parseLightCharacter(a.light_character, &lc, &why) < 0)
 					error(p + ".light", why);
 			}
 		}

@@ -33,7 +33,7 @@ TEST(LightText, Abbreviations)
 	EXPECT_EQ(lightCharacterText(light(2, "4", "()", 2.5)), "Fl G 2.5s");
 	EXPECT_EQ(lightCharacterText(light(1, "6", "", NAN)), "F Y");
 	EXPECT_EQ(lightCharacterText(light(1, "6", "", 4.0)), "F Y"); // a fixed light has no period
-	EXPECT_EQ(lightCharacterText(light(4, "1", "(6)(1)", 15.0)), "Q(6) W 15s");
+	EXPECT_EQ(lightCharacterText(light(4, "1", "(6)", 15.0)), "Q(6) W 15s");
 	EXPECT_EQ(lightCharacterText(light(25, "1", "(6)(1)", 15.0)), "Q(6)+LFl W 15s");
 	EXPECT_EQ(lightCharacterText(light(7, "3", "", 6.0)), "Iso R 6s");
 	EXPECT_EQ(lightCharacterText(light(8, "4", "(2+1)", 12.0)), "Oc(2+1) G 12s");

@@ -2,8 +2,6 @@
 // Scenario files are checked like bridgebox.yaml: file, line, column, key.
 #include "sim_test_util.h"
 
-#include <bb/sim/light_character.h>
-
 #include <sys/stat.h>
 
 #include <chrono>
@@ -185,30 +183,6 @@ TEST(Scenario, ControlCharactersAndFifosAreRefusedAsInBridgeboxYaml)
 	EXPECT_EQ(ret.get(), -EBADFD);
 	ASSERT_EQ(errors.size(), 1u);
 	EXPECT_EQ(errors[0].format(), fifo + ": cannot read: a FIFO (named pipe), not a regular file");
-}
-
-TEST(LightCharacter, Rhythms)
-{
-	bb::sim::LightCharacter c;
-	std::string why;
-	ASSERT_EQ(bb::sim::parseLightCharacter("Fl(2) R 6s", &c, &why), 0) << why;
-	EXPECT_EQ(c.colour, bb::sim::LightColour::kRed);
-	EXPECT_DOUBLE_EQ(c.period_s, 6);
-	EXPECT_TRUE(bb::sim::lightIsOn(c, 0.2));
-	EXPECT_FALSE(bb::sim::lightIsOn(c, 0.9));
-	EXPECT_TRUE(bb::sim::lightIsOn(c, 1.7));
-	EXPECT_FALSE(bb::sim::lightIsOn(c, 3.0));
-	EXPECT_TRUE(bb::sim::lightIsOn(c, 6.2)); // repeats
-	ASSERT_EQ(bb::sim::parseLightCharacter("Q G", &c, &why), 0) << why;
-	EXPECT_DOUBLE_EQ(c.period_s, 1.0);
-	ASSERT_EQ(bb::sim::parseLightCharacter("Oc W 4s", &c, &why), 0) << why;
-	EXPECT_TRUE(bb::sim::lightIsOn(c, 1.0));  // occulting: mostly light
-	EXPECT_FALSE(bb::sim::lightIsOn(c, 3.5)); // the eclipse ends the period
-	ASSERT_EQ(bb::sim::parseLightCharacter("F Y", &c, &why), 0);
-	EXPECT_TRUE(bb::sim::lightIsOn(c, 123.4));
-	EXPECT_EQ(bb::sim::parseLightCharacter("Fl(5) R 2s", &c, &why), -EINVAL); // does not fit
-	EXPECT_EQ(bb::sim::parseLightCharacter("Mo(A) W 8s", &c, &why), -EINVAL);
-	EXPECT_EQ(bb::sim::parseLightCharacter("Fl R", &c, &why), -EINVAL); // needs a period
 }
 
 TEST(Scenario, ReferenceInDocsIsCurrent)

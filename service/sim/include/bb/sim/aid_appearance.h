@@ -4,7 +4,7 @@
 // scenario overrides the shape.
 #pragma once
 
-#include <bb/sim/light_character.h>
+#include <bb/core/light_character.h>
 #include <bb/sim/scenario.h>
 #include <bb/sim/scene.h>
 
@@ -14,6 +14,6 @@ namespace bb::sim {
 // its character, which the scenario loader has already checked).
 Aid aidAppearance(const AidSpec &spec, uint32_t id, const Eigen::Vector3d &p_w_m);
 
-Rgb lightRgb(LightColour c);
+Rgb lightRgb(core::LightColour c);
 
 } // namespace bb::sim

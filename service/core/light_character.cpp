@@ -2,14 +2,14 @@
 // Timings follow the IALA Recommendation E-110 conventions: a flash is
 // shorter than the dark between flashes; quick = 60 per minute, very quick
 // = 120 per minute; a long flash lasts at least 2 s.
-#include <bb/sim/light_character.h>
+#include <bb/core/light_character.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 
-namespace bb::sim {
+namespace bb::core {
 
 namespace {
 
@@ -59,7 +59,7 @@ void flashes(std::vector<double> &v, int n, double on, double gap)
 
 } // namespace
 
-int parseLightCharacter(const std::string &text, LightCharacter *out, std::string *why)
+int parseLightCharacter(const std::string &text, LightSignal *out, std::string *why)
 {
 	std::istringstream in(text);
 	std::string rhythm, word;
@@ -67,7 +67,7 @@ int parseLightCharacter(const std::string &text, LightCharacter *out, std::strin
 		*why = "empty light character";
 		return -EINVAL;
 	}
-	LightCharacter c;
+	LightSignal c;
 	double period = 0;
 	bool have_colour = false;
 	while (in >> word) {
@@ -162,7 +162,7 @@ int parseLightCharacter(const std::string &text, LightCharacter *out, std::strin
 	return 0;
 }
 
-bool lightIsOn(const LightCharacter &c, double t_s)
+bool lightIsOn(const LightSignal &c, double t_s)
 {
 	if (c.period_s <= 0 || c.on_off_s.empty())
 		return true;
@@ -177,4 +177,4 @@ bool lightIsOn(const LightCharacter &c, double t_s)
 	return false;
 }
 
-} // namespace bb::sim
+} // namespace bb::core
