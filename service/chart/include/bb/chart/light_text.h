@@ -3,7 +3,8 @@
 // (IHO INT 1 section P, the S-52 presentation library's LITDSN01 text):
 // "Fl(2) R 6s", "Q(6)+LFl W 15s", "Iso G 4s", "F Y" (docs/CHART.md,
 // "Light characters"). The words are separated by spaces, the form
-// bb::core::parseLightCharacter() reads, so a charted light can be flashed.
+// bb::core::parseLightCharacter() (bb/core/light_character.h) reads, so a
+// charted light can be flashed.
 #pragma once
 
 #include <bb/chart/chart_types.h>
