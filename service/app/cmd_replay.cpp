@@ -8,6 +8,9 @@
 #include "cli.h"
 #include "replay_report.h"
 
+#include <bb/chart/chart_loader.h>
+#include <bb/chart/charted_aids.h>
+#include <bb/config/config.h>
 #include <bb/err.h>
 #include <bb/log/recording_scan.h>
 #include <bb/output/replay_out.h>
@@ -233,19 +236,41 @@ int cmdReplay(int argc, char **argv)
 	if (cfg_ret < 0)
 		cfg = ingest::configFromChannels(reader.channels());
 
+	// The charts the recorded configuration named, where they were
+	// (relative to its path), as `run` loaded them: their aids join the
+	// recorded charted_aids, their quality goes to the chart panel. Charts
+	// that are gone or do not load are only noted, like the route.
+	std::string recorded_path;
+	for (const auto &[name, kv] : reader.metadata())
+		if (name == rec::kConfigMetadata && kv.count("path"))
+			recorded_path = kv.at("path");
+	chart::ChartSet charts;
+	if (cfg_ret == 0 && !cfg.charts.empty()) {
+		std::vector<std::string> paths;
+		for (const ChartSource &c : cfg.charts)
+			paths.push_back(resolveConfigPath(recorded_path, c.path));
+		std::vector<chart::ChartError> errors;
+		if (chart::loadCharts(paths, chart::LoadOptions{}, charts, errors) == 0) {
+			const IalaRegion region = cfg.charted_aids.empty() ? IalaRegion::kA : cfg.charted_aids.front().region;
+			cfg.charted_aids = chart::aidsOf(chart::mergeChartedAids(cfg.charted_aids, charts, region));
+		} else {
+			std::fprintf(stderr, "bridgebox replay: the recorded charts are not readable here (%s): no chart\n",
+				     errors.empty() ? "?" : errors[0].format().c_str());
+			charts.cells.clear();
+		}
+	}
+
 	std::unique_ptr<pipeline::FrameRenderer> renderer;
 	if (!out_opts.dir.empty() && output::prepareReplayOut(cfg, out_opts, &renderer, std::cerr) < 0)
 		return kExitFailure;
 	pipeline::Pipeline p(cfg, std::move(renderer));
+	if (!charts.cells.empty())
+		p.setCharts(charts);
 	// The route: --route's, else the one the recorded configuration named,
 	// where it was (relative to the recorded config's path). A bad --route
 	// is an error; a recorded one that is gone is only noted: the
 	// recording replays as it did without it.
 	if (route_path.empty() && cfg_ret == 0 && !cfg.route.empty()) {
-		std::string recorded_path;
-		for (const auto &[name, kv] : reader.metadata())
-			if (name == rec::kConfigMetadata && kv.count("path"))
-				recorded_path = kv.at("path");
 		route::Route r;
 		std::vector<route::RouteError> errors;
 		const std::string rp = route::resolveRoutePath(recorded_path, cfg.route);

@@ -62,7 +62,7 @@ struct RunOptions {
 
 // One run with one configuration. Returns 0 when stopped, 1 when a valid new
 // configuration was loaded into *cfg (run again), -errno on a fatal error.
-int runOnce(Config *cfg, route::Route *rt, const RunOptions &o, uint64_t t_end_ns)
+int runOnce(Config *cfg, route::Route *rt, chart::ChartSet *charts, const RunOptions &o, uint64_t t_end_ns)
 {
 	render::DisplayKind kind = render::DisplayKind::kAuto;
 	const std::string want = !o.display.empty() ? o.display : enumName(cfg->outputs.display.backend);
@@ -84,6 +84,8 @@ int runOnce(Config *cfg, route::Route *rt, const RunOptions &o, uint64_t t_end_n
 	pipeline::Pipeline p(*cfg, std::move(renderer));
 	if (!rt->waypoints.empty())
 		p.setRoute(*rt);
+	if (!charts->cells.empty())
+		p.setCharts(*charts);
 	std::unique_ptr<output::VideoStillSink> video;
 	if (!o.out_dir.empty()) {
 		mkdir(o.out_dir.c_str(), 0755);
@@ -130,10 +132,13 @@ int runOnce(Config *cfg, route::Route *rt, const RunOptions &o, uint64_t t_end_n
 		if (sig == SIGHUP) {
 			Config fresh;
 			route::Route fresh_route;
+			chart::ChartSet fresh_charts;
 			std::fprintf(stderr, "run: SIGHUP: reloading %s\n", o.config_path.c_str());
-			if (!o.config_path.empty() && loadConfigOrReport(o.config_path, &fresh, std::cerr, &fresh_route)) {
+			if (!o.config_path.empty() &&
+			    loadConfigOrReport(o.config_path, &fresh, std::cerr, &fresh_route, &fresh_charts)) {
 				*cfg = fresh;
 				*rt = fresh_route;
+				*charts = std::move(fresh_charts);
 				result = 1;
 				break;
 			}
@@ -249,7 +254,8 @@ int cmdRun(int argc, char **argv)
 		return usage(kUsage, false);
 	Config cfg;
 	route::Route rt;
-	if (!loadConfigOrReport(o.config_path, &cfg, std::cerr, &rt))
+	chart::ChartSet charts;
+	if (!loadConfigOrReport(o.config_path, &cfg, std::cerr, &rt, &charts))
 		return kExitBadInput;
 	struct sigaction sa {};
 	sa.sa_handler = onSignal;
@@ -260,7 +266,7 @@ int cmdRun(int argc, char **argv)
 	sigaction(SIGUSR1, &sa, nullptr);
 	const uint64_t t_end = o.duration_s > 0 ? bb_time_monotonic_ns() + (uint64_t)(o.duration_s * 1e9) : 0;
 	int ret;
-	while ((ret = runOnce(&cfg, &rt, o, t_end)) == 1)
+	while ((ret = runOnce(&cfg, &rt, &charts, o, t_end)) == 1)
 		std::fprintf(stderr, "run: configuration reloaded\n");
 	return ret < 0 ? kExitFailure : kExitOk;
 }

@@ -9,7 +9,7 @@
 namespace bb::app {
 
 bool loadConfiguredFiles(const std::string &config_path, Config *cfg, std::ostream &err, std::ostream *info,
-			 route::Route *route)
+			 route::Route *route, chart::ChartSet *charts)
 {
 	route::Route r;
 	if (!cfg->route.empty()) {
@@ -25,6 +25,8 @@ bool loadConfiguredFiles(const std::string &config_path, Config *cfg, std::ostre
 	}
 	if (route)
 		*route = r;
+	if (charts)
+		charts->cells.clear();
 	if (cfg->charts.empty())
 		return true;
 	std::vector<std::string> paths;
@@ -49,6 +51,8 @@ bool loadConfiguredFiles(const std::string &config_path, Config *cfg, std::ostre
 	if (info)
 		*info << "charted aids: " << configured << " configured, "
 		      << cfg->charted_aids.size() - configured << " from the charts\n";
+	if (charts)
+		*charts = std::move(set);
 	return true;
 }
 

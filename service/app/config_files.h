@@ -9,6 +9,10 @@
 #include <ostream>
 #include <string>
 
+namespace bb::chart {
+struct ChartSet;
+}
+
 namespace bb::app {
 
 /**
@@ -22,10 +26,12 @@ namespace bb::app {
  *               a route, "FILE: RECORD: reason" for a chart)
  * @info:        if not null, one "PATH: ... ok (...)" line per file read
  * @route:       if not null, receives the route (no waypoints when none)
+ * @charts:      if not null, receives the loaded charts (no cells when
+ *               none), for the pipeline's chart panel (Pipeline::setCharts)
  *
  * Return: true when every file read; @cfg is unchanged otherwise.
  */
 bool loadConfiguredFiles(const std::string &config_path, Config *cfg, std::ostream &err, std::ostream *info,
-			 route::Route *route = nullptr);
+			 route::Route *route = nullptr, chart::ChartSet *charts = nullptr);
 
 } // namespace bb::app

@@ -7,7 +7,8 @@
 
 namespace bb::app {
 
-bool loadConfigOrReport(const std::string &path, Config *cfg, std::ostream &err, route::Route *route)
+bool loadConfigOrReport(const std::string &path, Config *cfg, std::ostream &err, route::Route *route,
+			chart::ChartSet *charts)
 {
 	std::vector<ConfigError> errors;
 	Config loaded;
@@ -22,11 +23,14 @@ bool loadConfigOrReport(const std::string &path, Config *cfg, std::ostream &err,
 	// The route and chart files the config names are part of it: a bad one
 	// stops the start as a bad key would; the charts' aids join charted_aids.
 	route::Route r;
-	if (!loadConfiguredFiles(path, &loaded, err, nullptr, &r))
+	chart::ChartSet set;
+	if (!loadConfiguredFiles(path, &loaded, err, nullptr, &r, &set))
 		return false;
 	*cfg = std::move(loaded);
 	if (route)
 		*route = std::move(r);
+	if (charts)
+		*charts = std::move(set);
 	return true;
 }
 

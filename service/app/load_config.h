@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <bb/chart/chart_types.h>
 #include <bb/config/config_types.h>
 #include <bb/route/route_types.h>
 
@@ -15,6 +16,8 @@ namespace bb::app {
 // The route file the config names (`route:`) is read too, and a bad one is
 // an error like a bad key; @route (optional) receives it, or is cleared
 // (no waypoints) when the config names none.
-bool loadConfigOrReport(const std::string &path, Config *cfg, std::ostream &err, route::Route *route = nullptr);
+// @charts (optional) receives the charts it names, loaded (no cells when none).
+bool loadConfigOrReport(const std::string &path, Config *cfg, std::ostream &err, route::Route *route = nullptr,
+			chart::ChartSet *charts = nullptr);
 
 } // namespace bb::app

@@ -11,6 +11,7 @@ add_library(bb_chart STATIC
   catalog_031.cpp
   chart_index.cpp
   chart_loader.cpp
+  chart_quality.cpp
   charted_aids.cpp
   feature_read.cpp
   gdal_capture.cpp

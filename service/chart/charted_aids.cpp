@@ -2,6 +2,8 @@
 // Chart buoys and beacons merged with the configuration's charted aids.
 #include <bb/chart/charted_aids.h>
 
+#include <bb/chart/light_text.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -27,6 +29,40 @@ double distance_m(double lat1, double lon1, double lat2, double lon2)
 	const double x = (lon2 - lon1) * kRad * std::cos(0.5 * (lat1 + lat2) * kRad);
 	const double y = (lat2 - lat1) * kRad;
 	return kR * std::hypot(x, y);
+}
+
+// The lights on a structure into the aid: every sectored light (SECTR1 and
+// SECTR2 charted, not the whole circle) is a sector; the character is that
+// of the first all-round light with a known character, else that of the
+// first sector. Cell::aids in chart order, so the choice is stable.
+void addLights(const Aid &structure, const Cell &cell, ChartedAid *c)
+{
+	std::string first_sector;
+	for (int i : structure.attached) {
+		if (i < 0 || size_t(i) >= cell.aids.size() || cell.aids[i].id.object_class != "LIGHTS")
+			continue;
+		const LightCharacter &l = cell.aids[i].light;
+		const std::string text = lightCharacterText(l);
+		const bool sectored = std::isfinite(l.sectr1_deg) && std::isfinite(l.sectr2_deg) &&
+				      l.sectr1_deg >= 0 && l.sectr1_deg <= 360 && l.sectr2_deg >= 0 &&
+				      l.sectr2_deg <= 360 && std::fmod(l.sectr2_deg - l.sectr1_deg + 720.0, 360.0) != 0.0;
+		if (!sectored) {
+			if (c->light.empty())
+				c->light = text;
+			continue;
+		}
+		ChartedLightSector s;
+		s.sectr1_deg = l.sectr1_deg;
+		s.sectr2_deg = l.sectr2_deg;
+		s.colour = lightColourText(l.colour);
+		s.character = text;
+		s.range_nmi = std::isfinite(l.valnmr_nmi) && l.valnmr_nmi > 0 ? l.valnmr_nmi : -1;
+		c->light_sectors.push_back(s);
+		if (first_sector.empty())
+			first_sector = text;
+	}
+	if (c->light.empty())
+		c->light = first_sector;
 }
 
 } // namespace
@@ -103,6 +139,7 @@ std::vector<ChartedAidEntry> mergeChartedAids(const std::vector<ChartedAid> &yam
 			c.type = *type;
 			c.region = cell_region;
 			c.height_m = std::isfinite(a.height_m) ? std::clamp(a.height_m, 0.0, 200.0) : 2.0;
+			addLights(a, cell, &c);
 			out.push_back({c, "chart " + cell.meta.dsnm + " " + a.id.object_class + " LNAM " + a.id.lnam});
 		}
 	}

@@ -26,5 +26,6 @@ add_library(bb_config STATIC
   yaml_documents.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_yaml.cpp)
 target_include_directories(bb_config PUBLIC include)
-target_link_libraries(bb_config PRIVATE yaml-cpp bb_build_flags)
+# bb_core for the light-character parser (charted_aids[].light).
+target_link_libraries(bb_config PRIVATE yaml-cpp bb_core bb_build_flags)
 set_target_properties(bb_config PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)

@@ -23,6 +23,11 @@ void bindChartedAid(Binder &b, ChartedAid &c)
 		     "Philippines: green to port).");
 	b.key("height_m", c.height_m).def(2).range(0, 200).unit("m")
 		.doc("Height of the top of the aid above the waterline.");
+	b.key("light", c.light).def("")
+		.doc("The aid's light character as charted (IALA / INT 1 abbreviations): rhythm F, Fl, LFl, Q, VQ, "
+		     "Iso, Oc with an optional group (\"Fl(2)\", \"Q(6)+LFl\"), colour W, R, G, Y or Bu, period in "
+		     "seconds: \"Fl G 4s\", \"Q(6)+LFl W 15s\", \"F Y\". \"\" = unlit. The overlay draws the "
+		     "light's flare with this rhythm (docs/OVERLAY.md).");
 }
 
 void bindChartSource(Binder &b, ChartSource &c)

@@ -3,6 +3,8 @@
 
 #include "scalar.h"
 
+#include <bb/core/light_character.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -226,6 +228,13 @@ void checkCrossFields(const Config &c, const PositionMap &positions, const std::
 		if (!it.second)
 			r.add(at("charted_aids", i) + ".name",
 			      "duplicate aid name '" + c.charted_aids[i].name + "' (also " + it.first->second + ")");
+		// The light parser's reason ("'Fl R' needs a period like 6s"),
+		// which a string check of the binder could not give.
+		const std::string &light = c.charted_aids[i].light;
+		core::LightSignal signal;
+		std::string why;
+		if (!light.empty() && core::parseLightCharacter(light, &signal, &why) < 0)
+			r.add(at("charted_aids", i) + ".light", "light character '" + light.substr(0, 40) + "': " + why);
 	}
 }
 

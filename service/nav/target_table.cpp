@@ -59,6 +59,8 @@ int TargetTable::init(const std::vector<ChartedAid> &aids, const NavDisplayParam
 		t.lat_deg = c.lat_deg;
 		t.lon_deg = c.lon_deg;
 		t.height_m = c.height_m;
+		t.light = c.light;
+		t.light_sectors = c.light_sectors;
 		aids_.emplace(t.id, std::move(e));
 	}
 	return 0;

@@ -55,6 +55,14 @@ void drawRoutePanel(const Frame &f, const FrameInput &in, DrawList *out, Box *re
 void drawHeadingTape(const Frame &f, const OwnShipState &own, DrawList *out, Box *reserved);
 void drawStatePanel(const Frame &f, const FrameInput &in, DrawList *out, Box *reserved);
 
+// Charted lights (light_symbols.cpp): a light's flare colour (S-52) from
+// its colour letters; the flare just above a lit target's box, on or off at
+// t_s (lightPhaseTime_s()), returning the box it takes; a sectored light's
+// sector arcs and limits on the sea.
+Rgba lightColour(const Palette &p, const std::string &letters);
+Box drawLightFlare(const Frame &f, const OverlayTarget &t, const Box &box, double t_s, DrawList *out);
+void drawLightSectors(const Frame &f, const FrameInput &in, DrawList *out);
+
 std::string formatRange(double m);   // "850 m", "1.42 NM"
 std::string formatSpeedKn(double m_s);
 

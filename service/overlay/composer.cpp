@@ -3,6 +3,7 @@
 
 #include <bb/core/frames.h>
 #include <bb/core/geodesy.h>
+#include <bb/overlay/light_symbols.h>
 
 #include <algorithm>
 #include <cmath>
@@ -39,6 +40,9 @@ std::string targetLabel(const OverlayTarget &t)
 			s += b;
 		}
 	}
+	const std::string light = lightLabelLine(t);
+	if (!light.empty())
+		s += "\n" + light;
 	if ((t.sources & kFromAis) && !(t.sources & kFromChart) && !t.is_ship && !t.is_aircraft)
 		s += "\nAIS only";
 	if (t.is_ship && (t.sources & kFromRadar))
@@ -183,6 +187,8 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 		const bool route = s_.route && in.route.valid;
 		if (route)
 			drawRoute(f, in, out);
+		if (s_.highlight)
+			drawLightSectors(f, in, out);
 		if (s_.horizon)
 			drawHorizon(f, out);
 		if (route) {
@@ -234,12 +240,14 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 		Box box;
 		Eigen::Vector2d uv;
 		double box_px;
+		Box flare; // of a lit target; empty otherwise
 	};
 	std::vector<const OverlayTarget *> order;
 	for (const OverlayTarget &t : in.targets)
 		order.push_back(&t);
 	std::sort(order.begin(), order.end(), [](auto *a, auto *b) { return a->range_m < b->range_m; });
 	std::vector<Placed> placed;
+	const double light_t_s = lightPhaseTime_s(in.t_utc_ns, in.t_ns);
 	for (const OverlayTarget *t : order) {
 		const Eigen::Vector3d p_e = geodeticToEcef({t->lat_deg, t->lon_deg, in.sea_height_m + t->height_m});
 		const Eigen::Vector3d p_c = f.toCamera(p_e);
@@ -251,8 +259,12 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 			continue;
 		const double px = std::clamp(0.5 * cam_.fx() * t->size_m / std::max(d, 1.0), 9.0, 80.0);
 		const Box b{(float)(uv.x() - px), (float)(uv.y() - px), (float)(uv.x() + px), (float)(uv.y() + px)};
-		placed.push_back({t, b, uv, cam_.fx() * t->size_m / std::max(d, 1.0)});
+		placed.push_back({t, b, uv, cam_.fx() * t->size_m / std::max(d, 1.0), {}});
 		labels_.occupy(b);
+		if (!t->light.character.empty() || !t->light.sectors.empty()) {
+			placed.back().flare = drawLightFlare(f, *t, b, light_t_s, out);
+			labels_.occupy(placed.back().flare);
+		}
 	}
 	for (const Placed &pl : placed) {
 		const OverlayTarget &t = *pl.t;

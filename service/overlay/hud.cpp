@@ -100,6 +100,7 @@ void drawStatePanel(const Frame &f, const FrameInput &in, DrawList *out, Box *re
 		      pose::modeName(p.mode), p.valid ? p.sigma_att_max_deg() : 0.0,
 		      p.valid ? std::hypot(p.sigma_pos_ned_m.x(), p.sigma_pos_ned_m.y()) : 0.0);
 	text += b;
+	text += "\n" + chartPanelText(in.chart);
 	if (in.stale_targets > 0) {
 		std::snprintf(b, sizeof b, "\n%d AIS target%s lost", in.stale_targets, in.stale_targets == 1 ? "" : "s");
 		text += b;

@@ -2,6 +2,7 @@
 #include <bb/pipeline/pipeline.h>
 
 #include <bb/capture/frame_codec.h>
+#include <bb/chart/chart_quality.h>
 #include <bb/core/frames.h>
 #include <bb/core/geodesy.h>
 #include <bb/fusion/fusion_params.h>
@@ -18,6 +19,10 @@ namespace bb::pipeline {
 namespace {
 
 constexpr double kSarDefaultAltitude_m = 150.0;
+// The chart's quality area is looked up again when own ship has moved this
+// far: M_QUAL areas are hundreds of metres across, a lookup tests every
+// area's box (46 in US5WA22M) and the rings of a few.
+constexpr double kChartLookup_m = 20.0;
 
 overlay::TargetRole roleOf(const nav::Target &t)
 {
@@ -340,6 +345,41 @@ void Pipeline::routeInput(overlay::FrameInput *in)
 	o.bearing_to_wp_deg = st.bearing_to_wp_deg;
 }
 
+void Pipeline::setCharts(const chart::ChartSet &set)
+{
+	chart_quality_ = std::make_unique<chart::ChartQuality>();
+	chart_quality_->build(set);
+	chart_ = {};
+	chart_lat_deg_ = chart_lon_deg_ = NAN;
+}
+
+void Pipeline::chartInput(overlay::FrameInput *in)
+{
+	const std::vector<chart::CellMetadata> &cells = chart_quality_->cells();
+	if (cells.empty())
+		return;
+	const bool located = in->own.valid;
+	const double moved_m = std::hypot(
+		(in->own.lat_deg - chart_lat_deg_) * 111320.0,
+		(in->own.lon_deg - chart_lon_deg_) * 111320.0 * std::cos(deg2rad(in->own.lat_deg)));
+	if (!chart_.loaded || located != chart_.located || (located && !(moved_m < kChartLookup_m))) {
+		const chart::QualityHit hit = located ? chart_quality_->at(in->own.lat_deg, in->own.lon_deg)
+						      : chart::QualityHit{};
+		const chart::CellMetadata &m = cells[hit.cell >= 0 ? hit.cell : 0];
+		chart_.loaded = true;
+		chart_.located = located;
+		chart_.covered = hit.cell >= 0;
+		chart_.cell = chart::cellName(m);
+		chart_.edition = m.edition;
+		chart_.update = m.update;
+		chart_.issue_date = chart::isoDate(m.issue_date);
+		chart_.zoc = chart::catzocText(hit.catzoc);
+		chart_lat_deg_ = in->own.lat_deg;
+		chart_lon_deg_ = in->own.lon_deg;
+	}
+	in->chart = chart_;
+}
+
 overlay::FrameInput Pipeline::frameInput(uint64_t t_ns)
 {
 	overlay::FrameInput in;
@@ -388,6 +428,11 @@ overlay::FrameInput Pipeline::frameInput(uint64_t t_ns)
 		if (route_)
 			routeInput(&in);
 	}
+	if (chart_quality_)
+		chartInput(&in);
+	// The frame's UTC from the last fix's (the lights' flash phase).
+	if (have_fix_ && last_fix_.t_utc_ns != BB_UTC_UNKNOWN)
+		in.t_utc_ns = last_fix_.t_utc_ns + ((int64_t)t_ns - (int64_t)last_fix_.hdr.t_meas_ns);
 	nav_->update(own, t_ns);
 	for (const nav::DisplayItem &d : nav_->displayList()) {
 		const nav::Target &t = d.target;
@@ -432,6 +477,9 @@ overlay::FrameInput Pipeline::frameInput(uint64_t t_ns)
 		o.tcpa_s = t.tcpa_s;
 		o.caution = d.reasons & nav::kShowCaution;
 		o.selected = d.reasons & nav::kShowSelected;
+		o.light.character = t.light;
+		for (const ChartedLightSector &ls : t.light_sectors)
+			o.light.sectors.push_back({ls.sectr1_deg, ls.sectr2_deg, ls.colour, ls.character});
 		in.targets.push_back(o);
 	}
 	return in;

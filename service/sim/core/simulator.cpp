@@ -184,6 +184,7 @@ std::string installationYaml(const Scenario &s, const WorldScene &scene)
 		ca.type = chartedType(a.category);
 		ca.region = a.region == Region::kA ? IalaRegion::kA : IalaRegion::kB;
 		ca.height_m = a.height_m;
+		ca.light = a.light_character; // checked by the scenario loader with the same parser
 		c.charted_aids.push_back(ca);
 	}
 	return configToYaml(c);

@@ -8,10 +8,11 @@ bb_add_gtest(chart_update_damage SOURCES test_chart_update_damage.cpp LIBS bb_ch
 bb_add_gtest(chart_catalog SOURCES test_chart_catalog.cpp LIBS bb_chart)
 bb_add_gtest(chart_index SOURCES test_chart_index.cpp LIBS bb_chart)
 bb_add_gtest(chart_light_text SOURCES test_light_text.cpp LIBS bb_chart)
+bb_add_gtest(chart_quality SOURCES test_chart_quality.cpp LIBS bb_chart)
 # White-box: the light attachment is internal to bb_chart.
 bb_add_gtest(chart_lights SOURCES test_chart_lights.cpp LIBS bb_chart)
 target_include_directories(chart_lights PRIVATE ${PROJECT_SOURCE_DIR}/service/chart)
-bb_add_gtest(chart_aids SOURCES test_charted_aids.cpp LIBS bb_chart bb_nav)
+bb_add_gtest(chart_aids SOURCES test_charted_aids.cpp LIBS bb_chart bb_nav bb_core)
 bb_add_gtest(chart_config SOURCES test_chart_config.cpp LIBS bb_chart bb_config)
 
 # `bridgebox chart-info` diffed byte for byte against GDAL's reference: the

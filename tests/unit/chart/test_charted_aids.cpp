@@ -5,6 +5,7 @@
 
 #include <bb/chart/chart_loader.h>
 #include <bb/chart/charted_aids.h>
+#include <bb/core/light_character.h>
 #include <bb/nav/target_table.h>
 
 #include <gtest/gtest.h>
@@ -95,6 +96,70 @@ TEST(ChartedAids, TheConfigurationWins)
 	EXPECT_EQ(byName(m, "Hylebos Waterway Lighted Buoy 1"), nullptr);
 	EXPECT_EQ(byName(m, "Blair Waterway Light 5"), nullptr);
 	EXPECT_NE(m[3].source, "config");
+}
+
+// The lights on the cell's buoys and beacons (reference CSV: the LIGHTS
+// row at the structure's position), and a hand-made sectored light.
+TEST(ChartedAids, LightsOnTheirStructures)
+{
+	const ChartSet set = loadTheCell();
+	const std::vector<ChartedAidEntry> m = mergeChartedAids({}, set, IalaRegion::kA);
+	const ChartedAidEntry *b1 = byName(m, "Hylebos Waterway Lighted Buoy 1");
+	ASSERT_TRUE(b1);
+	EXPECT_EQ(b1->aid.light, "Fl G 4s"); // LIGHTS 02260EE6D4F53039: COLOUR 4, LITCHR 2, SIGPER 4
+	const ChartedAidEntry *b2 = byName(m, "Blair Waterway Lighted Buoy 2");
+	ASSERT_TRUE(b2);
+	EXPECT_EQ(b2->aid.light, "Fl R 4s"); // LIGHTS 022600019FEB0001
+	const ChartedAidEntry *t8 = byName(m, "Port of Tacoma Terminal #8 Light A");
+	ASSERT_TRUE(t8);
+	EXPECT_EQ(t8->aid.light, "Q Y 1s");
+	int lit = 0;
+	for (const ChartedAidEntry &e : m) {
+		EXPECT_TRUE(e.aid.light_sectors.empty()) << e.aid.name; // the cell's one sectored light is on a landmark
+		if (e.aid.light.empty())
+			continue;
+		lit++;
+		bb::core::LightSignal s;
+		std::string why;
+		EXPECT_EQ(bb::core::parseLightCharacter(e.aid.light, &s, &why), 0) << e.aid.light << ": " << why;
+	}
+	EXPECT_GT(lit, 20);
+
+	// A beacon with a white sector between a red and a green one, and an
+	// all-round light above them.
+	ChartSet hand;
+	hand.cells.resize(1);
+	Cell &c = hand.cells[0];
+	c.meta.dsnm = "XX5TEST.000";
+	Aid bcn;
+	bcn.id = {"BCNSPP", "0000000000000001", 1, "Leading Beacon"};
+	bcn.position = {47.0, -122.0};
+	bcn.height_m = 8;
+	auto light = [](uint32_t rcid, const char *colour, double s1, double s2) {
+		Aid l;
+		l.id = {"LIGHTS", "00000000000000" + std::to_string(10 + rcid), rcid, ""};
+		l.position = {47.0, -122.0};
+		l.light.colour = colour;
+		l.light.litchr = 8;
+		l.light.sigper_s = 4;
+		l.light.sectr1_deg = s1;
+		l.light.sectr2_deg = s2;
+		l.light.valnmr_nmi = 6;
+		return l;
+	};
+	c.aids = {bcn, light(2, "3", 350, 358), light(3, "1", 358, 2), light(4, "4", 2, 10), light(5, "6", NAN, NAN),
+		  light(6, "1", 0, 360)};
+	c.aids[0].attached = {1, 2, 3, 4, 5, 7}; // 7: out of range, skipped
+	const std::vector<ChartedAidEntry> h = mergeChartedAids({}, hand, IalaRegion::kA);
+	ASSERT_EQ(h.size(), 1u);
+	EXPECT_EQ(h[0].aid.light, "Oc Y 4s"); // the first all-round light (0..360 is all round too)
+	ASSERT_EQ(h[0].aid.light_sectors.size(), 3u);
+	EXPECT_EQ(h[0].aid.light_sectors[0].colour, "R");
+	EXPECT_DOUBLE_EQ(h[0].aid.light_sectors[0].sectr1_deg, 350);
+	EXPECT_EQ(h[0].aid.light_sectors[1].character, "Oc W 4s");
+	EXPECT_DOUBLE_EQ(h[0].aid.light_sectors[1].sectr2_deg, 2);
+	EXPECT_EQ(h[0].aid.light_sectors[2].colour, "G");
+	EXPECT_DOUBLE_EQ(h[0].aid.light_sectors[2].range_nmi, 6);
 }
 
 TEST(ChartedAids, Categories)

@@ -249,6 +249,23 @@ TEST(ConfigErrors, CrossFieldRulesOnInputsAndAids)
 			    {10, 12, "charted_aids[1].name", "duplicate aid name 'P1' (also charted_aids[0])"}});
 }
 
+// A charted aid's light character is read by the light parser
+// (bb/core/light_character.h); its reason names what is wrong.
+TEST(ConfigErrors, LightCharacterOfAnAid)
+{
+	expectStringErrors("version: 1\n"
+			   "charted_aids:\n"
+			   "  - {name: P1, lat_deg: 1, lon_deg: 2, type: special, light: \"Fl R\"}\n"
+			   "  - {name: P2, lat_deg: 1, lon_deg: 3, type: special, light: \"Fl(2) G 6s\"}\n"
+			   "  - {name: P3, lat_deg: 1, lon_deg: 4, type: special, light: Blink}\n"
+			   "  - {name: P4, lat_deg: 1, lon_deg: 5, type: special, light: \"Fl(5) R 2s\"}\n",
+			   {{3, 62, "charted_aids[0].light", "light character 'Fl R': 'Fl' needs a period like 6s"},
+			    {5, 62, "charted_aids[2].light",
+			     "light character 'Blink': unsupported rhythm 'Blink' (F, Fl, LFl, Q, VQ, Iso, Oc)"},
+			    {6, 62, "charted_aids[3].light",
+			     "light character 'Fl(5) R 2s': the flashes of 'Fl(5)' take longer than the period"}});
+}
+
 TEST(ConfigErrors, BooleansAndNumbersFollowYaml12)
 {
 	expectStringErrors("version: 1\n"

@@ -126,6 +126,22 @@ TEST(ConfigLoad, ExampleInstallation)
 	EXPECT_DOUBLE_EQ(c.charted_aids[1].lat_deg, -25.5652);
 }
 
+TEST(ConfigLoad, ChartedAidLight)
+{
+	bb::Config c;
+	std::vector<bb::ConfigError> errors;
+	ASSERT_EQ(bb::loadConfigString("version: 1\n"
+				       "charted_aids:\n"
+				       "  - {name: P1, lat_deg: 1, lon_deg: 2, type: lateral_port, light: \"Fl G 4s\"}\n"
+				       "  - {name: P2, lat_deg: 1, lon_deg: 3, type: special}\n",
+				       "<test>", c, errors),
+		  0);
+	ASSERT_EQ(c.charted_aids.size(), 2u);
+	EXPECT_EQ(c.charted_aids[0].light, "Fl G 4s");
+	EXPECT_EQ(c.charted_aids[1].light, ""); // unlit
+	EXPECT_TRUE(c.charted_aids[0].light_sectors.empty()); // from the chart only
+}
+
 TEST(ConfigLoad, WrittenYamlReadsBackTheSame)
 {
 	for (const std::string &path : {kDefaultPath, kExamplePath}) {

@@ -25,3 +25,6 @@ endif()
 # The planned route through the pipeline (the sample voyage's RTZ).
 bb_add_gtest(pipeline_route SOURCES test_pipeline_route.cpp LIBS bb_pipeline bb_route bb_sim bb_log bb_config)
 set_tests_properties(pipeline_route PROPERTIES TIMEOUT 1200)
+# The chart panel through the pipeline (a hand-made cell on the sample voyage).
+bb_add_gtest(pipeline_charts SOURCES test_pipeline_charts.cpp LIBS bb_pipeline bb_chart bb_sim bb_log bb_config)
+set_tests_properties(pipeline_charts PROPERTIES TIMEOUT 1200)

@@ -113,7 +113,7 @@ struct Shape {
 struct QualityArea {
 	FeatureId id;
 	Geometry geometry;
-	int catzoc = 0; // CATZOC: 1 A1 .. 5 C, 6 D (unassessed); 0 not charted
+	int catzoc = 0; // CATZOC: 1 A1, 2 A2, 3 B, 4 C, 5 D, 6 U (not assessed); 0 not charted
 };
 
 // From the DSID record (after the updates: EDTN/UPDN/ISDT of the last update applied).

@@ -43,7 +43,10 @@ std::optional<AidType> aidTypeOf(const Aid &aid);
  * OBJNAM, or "<class> <LNAM>" when uncharted; a name used twice in the chart
  * gets " (<LNAM>)" appended so that names stay unique for the AIS match.
  * Heights are the structure's (its light's, else the class default),
- * clamped to the configuration's 0..200 m.
+ * clamped to the configuration's 0..200 m. The lights on the structure
+ * (Aid::attached) give ChartedAid::light, the character of its first
+ * all-round light (else of its first sector; lightCharacterText()), and
+ * ChartedAid::light_sectors, one per sectored light.
  * Return: the merged list, configuration entries first, then chart order.
  */
 std::vector<ChartedAidEntry> mergeChartedAids(const std::vector<ChartedAid> &yaml, const ChartSet &charts,

@@ -307,6 +307,18 @@ struct FusionConfig {
 };
 
 // A charted aid to navigation (buoy, beacon) drawn by the overlays.
+// One sector of a sectored light (S-57 LIGHTS with SECTR1/SECTR2): from the
+// chart only, never from the YAML (docs/CHART.md, "Light characters").
+struct ChartedLightSector {
+	// The sector's limits as charted: true bearings of the light as seen
+	// from seaward; the sector runs clockwise from sectr1_deg to sectr2_deg.
+	double sectr1_deg = 0;
+	double sectr2_deg = 0;
+	std::string colour;        // light colour letters, "W", "R", "G" (bb::chart::lightColourText)
+	std::string character;     // this sector's light, "Fl W 5s"; "" when not charted
+	double range_nmi = -1;     // VALNMR; < 0 when not charted
+};
+
 struct ChartedAid {
 	ChartedAid();
 	std::string name;
@@ -315,6 +327,11 @@ struct ChartedAid {
 	AidType type{};
 	IalaRegion region{};
 	double height_m{}; // focal height above the waterline
+	// The light's character as charted ("Fl(2) R 6s", bb/core/light_character.h
+	// reads it); "" unlit or not known.
+	std::string light;
+	// A sectored light's sectors (from the chart; empty for an all-round light).
+	std::vector<ChartedLightSector> light_sectors;
 };
 
 // One S-57 ENC chart to load (docs/CHART.md): a base cell (.000, its

@@ -8,12 +8,14 @@
 // unknown, as in bb/sample.h.
 #pragma once
 
+#include <bb/config/config_types.h>
 #include <bb/config/enums.h>
 
 #include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace bb::nav {
 
@@ -97,6 +99,11 @@ struct Target {
 	double bearing_deg = NAN;   // true, from own ship, [0, 360)
 	double cpa_m = NAN;
 	double tcpa_s = NAN;        // < 0: the closest point is past; then cpa_m = range_m
+
+	// Charted aids: the light's character ("Fl(2) R 6s"; "" unlit or not
+	// known) and a sectored light's sectors (ChartedAid::light, light_sectors).
+	std::string light;
+	std::vector<ChartedLightSector> light_sectors;
 
 	bool hasPosition() const { return std::isfinite(lat_deg) && std::isfinite(lon_deg); }
 };

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <bb/core/camera_model.h>
+#include <bb/overlay/overlay_chart.h>
 #include <bb/pose/pose_estimate.h>
 
 #include <Eigen/Core>
@@ -41,6 +42,7 @@ struct OverlayTarget {
 	double cpa_m = NAN, tcpa_s = NAN;
 	bool caution = false;         // inside the CPA/TCPA caution zone
 	bool selected = false;
+	OverlayLight light;           // charted aids: the light on it ("" character: unlit)
 };
 
 struct OwnShipState {
@@ -110,6 +112,10 @@ struct FrameInput {
 	std::vector<OverlayTarget> targets;
 	int stale_targets = 0;               // AIS targets not drawn because they are stale
 	OverlayRoute route;                  // the planned route; not valid when none is loaded
+	// UTC of the frame (ns since 1970) when known (from the last GNSS
+	// fix); INT64_MIN when not: the lights' flash phase (docs/OVERLAY.md).
+	int64_t t_utc_ns = INT64_MIN;
+	OverlayChart chart;                  // the chart in use; not loaded when none is
 };
 
 } // namespace bb::overlay

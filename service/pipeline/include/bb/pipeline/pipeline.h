@@ -31,6 +31,10 @@
 namespace bb::nav {
 class TargetTable;
 }
+namespace bb::chart {
+struct ChartSet;
+class ChartQuality;
+} // namespace bb::chart
 namespace bb::route {
 struct Route;
 class RouteTracker;
@@ -103,6 +107,12 @@ public:
 	// frame on, the route tracker is updated with each frame's fused
 	// position and COG and its status goes into FrameInput::route.
 	void setRoute(const route::Route &r);
+	// The charts in use (the configuration's `charts:`, loaded by the
+	// caller): their metadata and M_QUAL areas are copied; from the next
+	// frame on, FrameInput::chart names the cell own ship is on and the
+	// zone of confidence there (docs/OVERLAY.md, "Chart panel"). The
+	// charts' aids come through the configuration's charted_aids.
+	void setCharts(const chart::ChartSet &set);
 	// The tracker (nullptr without a route): its status of the last frame.
 	const route::RouteTracker *routeTracker() const { return route_.get(); }
 	const PipelineStats &stats() const { return st_; }
@@ -116,6 +126,7 @@ private:
 	int renderAndEmit(const uint8_t *rgb, int w, int h, uint64_t t_ns);
 	overlay::FrameInput frameInput(uint64_t t_ns);
 	void routeInput(overlay::FrameInput *in);
+	void chartInput(overlay::FrameInput *in);
 
 	Config cfg_;
 	std::unique_ptr<FrameRenderer> renderer_;
@@ -141,6 +152,11 @@ private:
 	std::unique_ptr<route::RouteTracker> route_;
 	// Each leg's centre and limit lines, computed once by setRoute().
 	std::vector<std::vector<overlay::OverlayGeoPoint>> leg_track_, leg_port_, leg_starboard_;
+	// The charts' quality areas, and the chart line of the last lookup:
+	// looked up again only when own ship has moved kChartLookup_m.
+	std::unique_ptr<chart::ChartQuality> chart_quality_;
+	overlay::OverlayChart chart_;
+	double chart_lat_deg_ = NAN, chart_lon_deg_ = NAN;
 };
 
 // The composer's settings from the configuration's `overlays` and ship.
