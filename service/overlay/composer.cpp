@@ -240,7 +240,6 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 		Box box;
 		Eigen::Vector2d uv;
 		double box_px;
-		Box flare; // of a lit target; empty otherwise
 	};
 	std::vector<const OverlayTarget *> order;
 	for (const OverlayTarget &t : in.targets)
@@ -259,12 +258,11 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 			continue;
 		const double px = std::clamp(0.5 * cam_.fx() * t->size_m / std::max(d, 1.0), 9.0, 80.0);
 		const Box b{(float)(uv.x() - px), (float)(uv.y() - px), (float)(uv.x() + px), (float)(uv.y() + px)};
-		placed.push_back({t, b, uv, cam_.fx() * t->size_m / std::max(d, 1.0), {}});
+		placed.push_back({t, b, uv, cam_.fx() * t->size_m / std::max(d, 1.0)});
 		labels_.occupy(b);
-		if (!t->light.character.empty() || !t->light.sectors.empty()) {
-			placed.back().flare = drawLightFlare(f, *t, b, light_t_s, out);
-			labels_.occupy(placed.back().flare);
-		}
+		// A lit aid's flare above its box, kept clear of labels like the box.
+		if (!t->light.character.empty() || !t->light.sectors.empty())
+			labels_.occupy(drawLightFlare(f, *t, b, light_t_s, out));
 	}
 	for (const Placed &pl : placed) {
 		const OverlayTarget &t = *pl.t;

@@ -123,7 +123,7 @@ TEST(ChartedAids, LightsOnTheirStructures)
 		std::string why;
 		EXPECT_EQ(bb::core::parseLightCharacter(e.aid.light, &s, &why), 0) << e.aid.light << ": " << why;
 	}
-	EXPECT_GT(lit, 20);
+	EXPECT_EQ(lit, 28); // of the 29 LIGHTS, Browns Point Light stands on a landmark
 
 	// A beacon with a white sector between a red and a green one, and an
 	// all-round light above them.
