@@ -31,14 +31,30 @@ double distance_m(double lat1, double lon1, double lat2, double lon2)
 	return kR * std::hypot(x, y);
 }
 
+// A lit landmark (a lighthouse: LNDMRK with a LIGHTS on it) or a light on
+// no structure: a target of its own, AidType::kLight.
+bool isLitLandmarkOrLight(const Aid &a, const Cell &cell)
+{
+	if (a.id.object_class == "LIGHTS")
+		return a.structure < 0;
+	if (a.id.object_class != "LNDMRK")
+		return false;
+	return std::any_of(a.attached.begin(), a.attached.end(), [&cell](int i) {
+		return i >= 0 && size_t(i) < cell.aids.size() && cell.aids[i].id.object_class == "LIGHTS";
+	});
+}
+
 // The lights on a structure into the aid: every sectored light (SECTR1 and
 // SECTR2 charted, not the whole circle) is a sector; the character is that
 // of the first all-round light with a known character, else that of the
 // first sector. Cell::aids in chart order, so the choice is stable.
-void addLights(const Aid &structure, const Cell &cell, ChartedAid *c)
+void addLights(int aid, const Cell &cell, ChartedAid *c)
 {
 	std::string first_sector;
-	for (int i : structure.attached) {
+	const Aid &structure = cell.aids[aid];
+	// A light on no structure is its own light.
+	const std::vector<int> lights = structure.id.object_class == "LIGHTS" ? std::vector<int>{aid} : structure.attached;
+	for (int i : lights) {
 		if (i < 0 || size_t(i) >= cell.aids.size() || cell.aids[i].id.object_class != "LIGHTS")
 			continue;
 		const LightCharacter &l = cell.aids[i].light;
@@ -111,14 +127,17 @@ std::vector<ChartedAidEntry> mergeChartedAids(const std::vector<ChartedAid> &yam
 	std::map<std::string, int> name_uses;
 	for (const Cell &cell : charts.cells)
 		for (const Aid &a : cell.aids)
-			if (aidTypeOf(a) && !a.id.objnam.empty())
+			if ((aidTypeOf(a) || isLitLandmarkOrLight(a, cell)) && !a.id.objnam.empty())
 				name_uses[nameKey(a.id.objnam)]++;
 
 	for (const Cell &cell : charts.cells) {
 		const IalaRegion cell_region = cell.meta.marsys == 1 ? IalaRegion::kA
 					       : cell.meta.marsys == 2 ? IalaRegion::kB : region;
-		for (const Aid &a : cell.aids) {
-			const std::optional<AidType> type = aidTypeOf(a);
+		for (size_t i = 0; i < cell.aids.size(); i++) {
+			const Aid &a = cell.aids[i];
+			std::optional<AidType> type = aidTypeOf(a);
+			if (!type && isLitLandmarkOrLight(a, cell))
+				type = AidType::kLight;
 			if (!type)
 				continue;
 			const bool configured = std::any_of(yaml.begin(), yaml.end(), [&a](const ChartedAid &y) {
@@ -139,7 +158,7 @@ std::vector<ChartedAidEntry> mergeChartedAids(const std::vector<ChartedAid> &yam
 			c.type = *type;
 			c.region = cell_region;
 			c.height_m = std::isfinite(a.height_m) ? std::clamp(a.height_m, 0.0, 200.0) : 2.0;
-			addLights(a, cell, &c);
+			addLights(int(i), cell, &c);
 			out.push_back({c, "chart " + cell.meta.dsnm + " " + a.id.object_class + " LNAM " + a.id.lnam});
 		}
 	}

@@ -17,7 +17,9 @@ void bindChartedAid(Binder &b, ChartedAid &c)
 		.doc("Name of the aid as charted (\"P14\", \"Galheta\"); unique.");
 	b.key("lat_deg", c.lat_deg).required().range(-90, 90).unit("deg").doc("WGS-84 latitude, north positive.");
 	b.key("lon_deg", c.lon_deg).required().range(-180, 180).unit("deg").doc("WGS-84 longitude, east positive.");
-	b.key("type", c.type).required().doc("IALA category; it chooses the symbol and colours.");
+	b.key("type", c.type).required()
+		.doc("IALA category (or `light`: a lighthouse, a light on no buoy or beacon); it chooses the symbol and "
+		     "colours.");
 	b.key("region", c.region).def(IalaRegion::kA)
 		.doc("IALA buoyage region: A (red to port entering harbour) or B (the Americas, Japan, Korea, the "
 		     "Philippines: green to port).");

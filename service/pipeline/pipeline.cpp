@@ -55,6 +55,8 @@ overlay::TargetRole roleOf(const nav::Target &t)
 		return overlay::TargetRole::kIsolatedDanger;
 	case AidType::kSafeWater:
 		return overlay::TargetRole::kSafeWater;
+	case AidType::kLight:
+		return overlay::TargetRole::kOther; // the flare, not the box, has the light's colour
 	default:
 		return overlay::TargetRole::kSpecial;
 	}
@@ -98,6 +100,8 @@ std::string typeOf(const nav::Target &t)
 		return "special mark";
 	case AidType::kEmergencyWreck:
 		return "wreck marking";
+	case AidType::kLight:
+		return "light";
 	}
 	return "aid";
 }

@@ -37,9 +37,10 @@ TEST(ChartedAids, BuoysAndBeaconsOfTheCellWithTheirCategories)
 	// The cell says IALA B (M_NSYS MARSYS 2): the caller's A is not used.
 	EXPECT_EQ(set.cells.at(0).meta.marsys, 2);
 	const std::vector<ChartedAidEntry> m = mergeChartedAids({}, set, IalaRegion::kA);
-	// 3 BOYLAT + 10 BOYSPP + 5 BCNLAT + 25 BCNSPP; lights, daymarks and
-	// landmarks have no IALA category of their own.
-	EXPECT_EQ(m.size(), 43u);
+	// 3 BOYLAT + 10 BOYSPP + 5 BCNLAT + 25 BCNSPP, and the one lit landmark
+	// (Browns Point Light, a light); lights on those, daymarks and unlit
+	// landmarks are not targets of their own.
+	EXPECT_EQ(m.size(), 44u);
 	const ChartedAidEntry *b1 = byName(m, "Hylebos Waterway Lighted Buoy 1");
 	ASSERT_TRUE(b1);
 	EXPECT_EQ(b1->aid.type, AidType::kLateralPort); // CATLAM 1; green (COLOUR 4) in region B
@@ -67,7 +68,7 @@ TEST(ChartedAids, BuoysAndBeaconsOfTheCellWithTheirCategories)
 	// The target table takes them.
 	nav::TargetTable table;
 	EXPECT_EQ(table.init(aidsOf(m)), 0);
-	EXPECT_EQ(table.targets().size(), 43u);
+	EXPECT_EQ(table.targets().size(), 44u);
 }
 
 TEST(ChartedAids, TheConfigurationWins)
@@ -89,7 +90,7 @@ TEST(ChartedAids, TheConfigurationWins)
 	elsewhere.lon_deg = -48.3;
 	elsewhere.type = AidType::kSafeWater;
 	const std::vector<ChartedAidEntry> m = mergeChartedAids({by_name, by_place, elsewhere}, set, IalaRegion::kB);
-	ASSERT_EQ(m.size(), 43u - 2 + 3);
+	ASSERT_EQ(m.size(), 44u - 2 + 3);
 	EXPECT_EQ(m[0].source, "config");
 	EXPECT_EQ(m[1].source, "config");
 	EXPECT_EQ(m[2].aid.name, "Galheta");
@@ -113,9 +114,23 @@ TEST(ChartedAids, LightsOnTheirStructures)
 	const ChartedAidEntry *t8 = byName(m, "Port of Tacoma Terminal #8 Light A");
 	ASSERT_TRUE(t8);
 	EXPECT_EQ(t8->aid.light, "Q Y 1s");
+	// The lighthouse: LNDMRK 0226A7CF04C53039 with LIGHTS 022600019FFA0001
+	// (Fl W 5s, SECTR1 2, SECTR2 217, VALNMR 14) on it.
+	const ChartedAidEntry *bp = byName(m, "Browns Point Light");
+	ASSERT_TRUE(bp);
+	EXPECT_EQ(bp->aid.type, AidType::kLight);
+	EXPECT_EQ(bp->source, "chart US5WA22M.000 LNDMRK LNAM 0226A7CF04C53039");
+	EXPECT_EQ(bp->aid.light, "Fl W 5s"); // its only light is sectored: the sector's character
+	ASSERT_EQ(bp->aid.light_sectors.size(), 1u);
+	EXPECT_DOUBLE_EQ(bp->aid.light_sectors[0].sectr1_deg, 2);
+	EXPECT_DOUBLE_EQ(bp->aid.light_sectors[0].sectr2_deg, 217);
+	EXPECT_EQ(bp->aid.light_sectors[0].colour, "W");
+	EXPECT_DOUBLE_EQ(bp->aid.light_sectors[0].range_nmi, 14);
 	int lit = 0;
 	for (const ChartedAidEntry &e : m) {
-		EXPECT_TRUE(e.aid.light_sectors.empty()) << e.aid.name; // the cell's one sectored light is on a landmark
+		if (e.aid.name != "Browns Point Light") {
+			EXPECT_TRUE(e.aid.light_sectors.empty()) << e.aid.name; // the cell's one sectored light
+		}
 		if (e.aid.light.empty())
 			continue;
 		lit++;
@@ -123,7 +138,7 @@ TEST(ChartedAids, LightsOnTheirStructures)
 		std::string why;
 		EXPECT_EQ(bb::core::parseLightCharacter(e.aid.light, &s, &why), 0) << e.aid.light << ": " << why;
 	}
-	EXPECT_EQ(lit, 28); // of the 29 LIGHTS, Browns Point Light stands on a landmark
+	EXPECT_EQ(lit, 29); // every LIGHTS of the cell stands on one of them
 
 	// A beacon with a white sector between a red and a green one, and an
 	// all-round light above them.
@@ -145,13 +160,23 @@ TEST(ChartedAids, LightsOnTheirStructures)
 		l.light.sectr1_deg = s1;
 		l.light.sectr2_deg = s2;
 		l.light.valnmr_nmi = 6;
+		l.structure = 0;
 		return l;
 	};
 	c.aids = {bcn, light(2, "3", 350, 358), light(3, "1", 358, 2), light(4, "4", 2, 10), light(5, "6", NAN, NAN),
 		  light(6, "1", 0, 360)};
-	c.aids[0].attached = {1, 2, 3, 4, 5, 7}; // 7: out of range, skipped
+	c.aids[0].attached = {1, 2, 3, 4, 5, 9}; // 9: out of range, skipped
+	// A light on no structure is a target of its own (AidType::kLight).
+	c.aids.push_back(light(7, "3", NAN, NAN));
+	c.aids.back().structure = -1;
+	c.aids.back().id.objnam = "Pier Light";
+	c.aids.back().position = {47.01, -122.0};
 	const std::vector<ChartedAidEntry> h = mergeChartedAids({}, hand, IalaRegion::kA);
-	ASSERT_EQ(h.size(), 1u);
+	ASSERT_EQ(h.size(), 2u);
+	EXPECT_EQ(h[1].aid.name, "Pier Light");
+	EXPECT_EQ(h[1].aid.type, AidType::kLight);
+	EXPECT_EQ(h[1].aid.light, "Oc R 4s");
+	EXPECT_TRUE(h[1].aid.light_sectors.empty());
 	EXPECT_EQ(h[0].aid.light, "Oc Y 4s"); // the first all-round light (0..360 is all round too)
 	ASSERT_EQ(h[0].aid.light_sectors.size(), 3u);
 	EXPECT_EQ(h[0].aid.light_sectors[0].colour, "R");

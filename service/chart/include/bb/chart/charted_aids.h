@@ -31,7 +31,9 @@ std::optional<AidType> aidTypeOf(const Aid &aid);
 
 /**
  * mergeChartedAids() - the configuration's aids, then every buoy and beacon
- * of @charts that aidTypeOf() knows and that is not already configured.
+ * of @charts that aidTypeOf() knows, every lit landmark (a lighthouse:
+ * LNDMRK with a LIGHTS on it) and every light on no structure, these two
+ * as AidType::kLight, that is not already configured.
  * @yaml:   Config::charted_aids (they win: an operator's correction)
  * @charts: loaded cells
  * @region: IALA region of the chart aids of a cell that does not say

@@ -83,7 +83,8 @@ enum class Compression { kZstd, kLz4, kNone };
 BB_CONFIG_ENUM_TRAITS(Compression, {Compression::kZstd, "zstd"}, {Compression::kLz4, "lz4"},
 		      {Compression::kNone, "none"});
 
-// IALA Maritime Buoyage System aid categories.
+// IALA Maritime Buoyage System aid categories, and kLight: a light that is
+// no buoy or beacon (a lighthouse, a light on a landmark or standing alone).
 enum class AidType {
 	kLateralPort,
 	kLateralStarboard,
@@ -97,6 +98,7 @@ enum class AidType {
 	kSafeWater,
 	kSpecial,
 	kEmergencyWreck,
+	kLight,
 };
 BB_CONFIG_ENUM_TRAITS(AidType, {AidType::kLateralPort, "lateral_port"},
 		      {AidType::kLateralStarboard, "lateral_starboard"},
@@ -105,7 +107,8 @@ BB_CONFIG_ENUM_TRAITS(AidType, {AidType::kLateralPort, "lateral_port"},
 		      {AidType::kCardinalN, "cardinal_n"}, {AidType::kCardinalE, "cardinal_e"},
 		      {AidType::kCardinalS, "cardinal_s"}, {AidType::kCardinalW, "cardinal_w"},
 		      {AidType::kIsolatedDanger, "isolated_danger"}, {AidType::kSafeWater, "safe_water"},
-		      {AidType::kSpecial, "special"}, {AidType::kEmergencyWreck, "emergency_wreck"});
+		      {AidType::kSpecial, "special"}, {AidType::kEmergencyWreck, "emergency_wreck"},
+		      {AidType::kLight, "light"});
 
 // IALA buoyage region: A (red to port when entering) or B (the Americas,
 // Japan, Korea, the Philippines: red to starboard).
