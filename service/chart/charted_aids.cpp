@@ -2,6 +2,8 @@
 // Chart buoys and beacons merged with the configuration's charted aids.
 #include <bb/chart/charted_aids.h>
 
+#include <bb/chart/light_text.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -27,6 +29,56 @@ double distance_m(double lat1, double lon1, double lat2, double lon2)
 	const double x = (lon2 - lon1) * kRad * std::cos(0.5 * (lat1 + lat2) * kRad);
 	const double y = (lat2 - lat1) * kRad;
 	return kR * std::hypot(x, y);
+}
+
+// A lit landmark (a lighthouse: LNDMRK with a LIGHTS on it) or a light on
+// no structure: a target of its own, AidType::kLight.
+bool isLitLandmarkOrLight(const Aid &a, const Cell &cell)
+{
+	if (a.id.object_class == "LIGHTS")
+		return a.structure < 0;
+	if (a.id.object_class != "LNDMRK")
+		return false;
+	return std::any_of(a.attached.begin(), a.attached.end(), [&cell](int i) {
+		return i >= 0 && size_t(i) < cell.aids.size() && cell.aids[i].id.object_class == "LIGHTS";
+	});
+}
+
+// The lights on a structure into the aid: every sectored light (SECTR1 and
+// SECTR2 charted, not the whole circle) is a sector; the character is that
+// of the first all-round light with a known character, else that of the
+// first sector. Cell::aids in chart order, so the choice is stable.
+void addLights(int aid, const Cell &cell, ChartedAid *c)
+{
+	std::string first_sector;
+	const Aid &structure = cell.aids[aid];
+	// A light on no structure is its own light.
+	const std::vector<int> lights = structure.id.object_class == "LIGHTS" ? std::vector<int>{aid} : structure.attached;
+	for (int i : lights) {
+		if (i < 0 || size_t(i) >= cell.aids.size() || cell.aids[i].id.object_class != "LIGHTS")
+			continue;
+		const LightCharacter &l = cell.aids[i].light;
+		const std::string text = lightCharacterText(l);
+		const bool sectored = std::isfinite(l.sectr1_deg) && std::isfinite(l.sectr2_deg) &&
+				      l.sectr1_deg >= 0 && l.sectr1_deg <= 360 && l.sectr2_deg >= 0 &&
+				      l.sectr2_deg <= 360 && std::fmod(l.sectr2_deg - l.sectr1_deg + 720.0, 360.0) != 0.0;
+		if (!sectored) {
+			if (c->light.empty())
+				c->light = text;
+			continue;
+		}
+		ChartedLightSector s;
+		s.sectr1_deg = l.sectr1_deg;
+		s.sectr2_deg = l.sectr2_deg;
+		s.colour = lightColourText(l.colour);
+		s.character = text;
+		s.range_nmi = std::isfinite(l.valnmr_nmi) && l.valnmr_nmi > 0 ? l.valnmr_nmi : -1;
+		c->light_sectors.push_back(s);
+		if (first_sector.empty())
+			first_sector = text;
+	}
+	if (c->light.empty())
+		c->light = first_sector;
 }
 
 } // namespace
@@ -75,14 +127,17 @@ std::vector<ChartedAidEntry> mergeChartedAids(const std::vector<ChartedAid> &yam
 	std::map<std::string, int> name_uses;
 	for (const Cell &cell : charts.cells)
 		for (const Aid &a : cell.aids)
-			if (aidTypeOf(a) && !a.id.objnam.empty())
+			if ((aidTypeOf(a) || isLitLandmarkOrLight(a, cell)) && !a.id.objnam.empty())
 				name_uses[nameKey(a.id.objnam)]++;
 
 	for (const Cell &cell : charts.cells) {
 		const IalaRegion cell_region = cell.meta.marsys == 1 ? IalaRegion::kA
 					       : cell.meta.marsys == 2 ? IalaRegion::kB : region;
-		for (const Aid &a : cell.aids) {
-			const std::optional<AidType> type = aidTypeOf(a);
+		for (size_t i = 0; i < cell.aids.size(); i++) {
+			const Aid &a = cell.aids[i];
+			std::optional<AidType> type = aidTypeOf(a);
+			if (!type && isLitLandmarkOrLight(a, cell))
+				type = AidType::kLight;
 			if (!type)
 				continue;
 			const bool configured = std::any_of(yaml.begin(), yaml.end(), [&a](const ChartedAid &y) {
@@ -103,6 +158,7 @@ std::vector<ChartedAidEntry> mergeChartedAids(const std::vector<ChartedAid> &yam
 			c.type = *type;
 			c.region = cell_region;
 			c.height_m = std::isfinite(a.height_m) ? std::clamp(a.height_m, 0.0, 200.0) : 2.0;
+			addLights(int(i), cell, &c);
 			out.push_back({c, "chart " + cell.meta.dsnm + " " + a.id.object_class + " LNAM " + a.id.lnam});
 		}
 	}

@@ -17,12 +17,19 @@ void bindChartedAid(Binder &b, ChartedAid &c)
 		.doc("Name of the aid as charted (\"P14\", \"Galheta\"); unique.");
 	b.key("lat_deg", c.lat_deg).required().range(-90, 90).unit("deg").doc("WGS-84 latitude, north positive.");
 	b.key("lon_deg", c.lon_deg).required().range(-180, 180).unit("deg").doc("WGS-84 longitude, east positive.");
-	b.key("type", c.type).required().doc("IALA category; it chooses the symbol and colours.");
+	b.key("type", c.type).required()
+		.doc("IALA category (or `light`: a lighthouse, a light on no buoy or beacon); it chooses the symbol and "
+		     "colours.");
 	b.key("region", c.region).def(IalaRegion::kA)
 		.doc("IALA buoyage region: A (red to port entering harbour) or B (the Americas, Japan, Korea, the "
 		     "Philippines: green to port).");
 	b.key("height_m", c.height_m).def(2).range(0, 200).unit("m")
 		.doc("Height of the top of the aid above the waterline.");
+	b.key("light", c.light).def("")
+		.doc("The aid's light character as charted (IALA / INT 1 abbreviations): rhythm F, Fl, LFl, Q, VQ, "
+		     "Iso, Oc with an optional group (\"Fl(2)\", \"Q(6)+LFl\"), colour W, R, G, Y or Bu, period in "
+		     "seconds: \"Fl G 4s\", \"Q(6)+LFl W 15s\", \"F Y\". \"\" = unlit. The overlay draws the "
+		     "light's flare with this rhythm (docs/OVERLAY.md).");
 }
 
 void bindChartSource(Binder &b, ChartSource &c)

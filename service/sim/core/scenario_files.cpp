@@ -11,7 +11,7 @@
 #include <bb/config/config.h>
 #include <bb/core/geodesy.h>
 #include <bb/route/route_io.h>
-#include <bb/sim/light_character.h>
+#include <bb/core/light_character.h>
 #include <bb/sim/scenario.h>
 
 #include <Eigen/Dense>
@@ -219,9 +219,9 @@ private:
 			if (l.id.object_class != "LIGHTS")
 				continue;
 			const std::string text = chart::lightCharacterText(l.light);
-			LightCharacter lc;
+			core::LightSignal lc;
 			std::string why;
-			if (!text.empty() && parseLightCharacter(text, &lc, &why) == 0)
+			if (!text.empty() && core::parseLightCharacter(text, &lc, &why) == 0)
 				return text;
 		}
 		return "";

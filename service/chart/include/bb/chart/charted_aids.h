@@ -31,7 +31,9 @@ std::optional<AidType> aidTypeOf(const Aid &aid);
 
 /**
  * mergeChartedAids() - the configuration's aids, then every buoy and beacon
- * of @charts that aidTypeOf() knows and that is not already configured.
+ * of @charts that aidTypeOf() knows, every lit landmark (a lighthouse:
+ * LNDMRK with a LIGHTS on it) and every light on no structure, these two
+ * as AidType::kLight, that is not already configured.
  * @yaml:   Config::charted_aids (they win: an operator's correction)
  * @charts: loaded cells
  * @region: IALA region of the chart aids of a cell that does not say
@@ -43,7 +45,10 @@ std::optional<AidType> aidTypeOf(const Aid &aid);
  * OBJNAM, or "<class> <LNAM>" when uncharted; a name used twice in the chart
  * gets " (<LNAM>)" appended so that names stay unique for the AIS match.
  * Heights are the structure's (its light's, else the class default),
- * clamped to the configuration's 0..200 m.
+ * clamped to the configuration's 0..200 m. The lights on the structure
+ * (Aid::attached) give ChartedAid::light, the character of its first
+ * all-round light (else of its first sector; lightCharacterText()), and
+ * ChartedAid::light_sectors, one per sectored light.
  * Return: the merged list, configuration entries first, then chart order.
  */
 std::vector<ChartedAidEntry> mergeChartedAids(const std::vector<ChartedAid> &yaml, const ChartSet &charts,
