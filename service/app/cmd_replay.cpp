@@ -13,6 +13,8 @@
 #include <bb/output/replay_out.h>
 #include <bb/ingest/recording_router.h>
 #include <bb/log/channels.h>
+#include <bb/nav/safety_messages.h>
+#include <bb/nav/target_table.h>
 #include <bb/pipeline/replay.h>
 #include <bb/route/route_io.h>
 #include <bb/time.h>
@@ -356,6 +358,15 @@ int cmdReplay(int argc, char **argv)
 			    (unsigned long long)st.attitude.rejected, (unsigned long long)st.attitude.invalid,
 			    (unsigned long long)st.attitude_skipped);
 	std::printf("targets: %llu AIS reports\n", (unsigned long long)p.stats().ais_reports);
+	const nav::TableCounters &tc = p.targets().counters();
+	if (tc.aids_matched + tc.aids_uncharted > 0)
+		std::printf("  AIS aids to navigation: %llu merged with a charted aid, %llu not charted\n",
+			    (unsigned long long)tc.aids_matched, (unsigned long long)tc.aids_uncharted);
+	const nav::SafetyListCounters &sc = p.safetyTexts().counters();
+	if (sc.received > 0)
+		std::printf("  AIS safety texts: %llu received (%llu repeats, %llu rejected), %zu in force at the end\n",
+			    (unsigned long long)sc.received, (unsigned long long)sc.refreshed,
+			    (unsigned long long)sc.rejected, p.safetyTexts().active().size());
 	mcap::printDamage(stdout, reader);
 
 	int rc = mcap::recordingExitCode(reader, scan.messages, ret);

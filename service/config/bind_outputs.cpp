@@ -53,6 +53,12 @@ void bindOverlays(Binder &b, OverlaysConfig &c)
 		.doc("Caution zone: a ship whose CPA is below this within tcpa_caution_s is always drawn, in the "
 		     "caution colour (0.5 NM).");
 	b.key("tcpa_caution_s", c.tcpa_caution_s).def(1200).range(0, 7200).unit("s").doc("The caution zone's TCPA limit.");
+	b.key("safety_text_expiry_s", c.safety_text_expiry_s).def(600).range(10, 86400).unit("s")
+		.doc("An AIS safety related text (types 12, 14) stays in the alert banner until it has not been "
+		     "heard for this long (10 min); a repeat refreshes it.");
+	b.key("safety_text_lines", c.safety_text_lines).def(3).range(1, 10)
+		.doc("AIS safety texts shown in the banner at once, the most recently heard first; the rest are "
+		     "counted (\"+2 more\").");
 }
 
 void bindDisplay(Binder &b, DisplayOutput &c)

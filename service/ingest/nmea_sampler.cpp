@@ -3,6 +3,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstring>
 
 namespace bb::ingest {
 
@@ -73,6 +74,23 @@ void NmeaSampler::flush(const SampleSink &sink)
 	emitEpoch(sink);
 }
 
+void NmeaSampler::safetyText(const bb_ais_msg &m, uint64_t t_start_ns, const SampleSink &sink)
+{
+	if (!sink.ais_text)
+		return;
+	AisSafetyText x;
+	x.t_meas_ns = t_start_ns > cfg_.latency_ns ? t_start_ns - cfg_.latency_ns : 0;
+	x.source = cfg_.source;
+	x.mmsi = m.mmsi;
+	x.msg_type = m.type;
+	x.dest_mmsi = m.type == 12 ? m.safety.dest_mmsi : 0;
+	x.own_mmsi = own_mmsi_;
+	x.own = m.own != 0;
+	// The decoder NUL-terminates within the array; strnlen is for safety.
+	x.text.assign(m.safety.text, strnlen(m.safety.text, sizeof m.safety.text));
+	sink.ais_text(x);
+}
+
 void NmeaSampler::sentence(const bb_nmea_sentence &s, uint64_t t_start_ns, const SampleSink &sink)
 {
 	if (s.start == '!') {
@@ -83,6 +101,10 @@ void NmeaSampler::sentence(const bb_nmea_sentence &s, uint64_t t_start_ns, const
 			ais_rejected_++;
 		} else if (r == 1 && bb_ais_decode(&p, &m, nullptr) == 0) {
 			ais_types_[m.type]++;
+			if (m.own && m.mmsi)
+				own_mmsi_ = m.mmsi;
+			if (m.type == 12 || m.type == 14)
+				safetyText(m, t_start_ns, sink);
 			bb_ais_report rep;
 			if (sink.ais && bb_ais_report_fill(&m, &rep) == 0) {
 				rep.hdr.t_rx_ns = t_start_ns;

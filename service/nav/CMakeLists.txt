@@ -7,6 +7,7 @@ add_library(bb_nav STATIC
   aid_match.cpp
   cpa.cpp
   radar_targets.cpp
+  safety_messages.cpp
   target_merge.cpp
   target_table.cpp
   target_update.cpp)

@@ -182,6 +182,9 @@ int TargetTable::addAid(const bb_ais_report &r)
 		if (id != kNoAid) {
 			counters_.aids_matched++;
 		} else {
+			// Not on the chart: a new mark, a virtual one the chart does
+			// not carry, or an aid out of place; the display says so.
+			counters_.aids_uncharted++;
 			id = next_aid_id_++;
 			AidEntry e;
 			e.t.id = id;
@@ -216,6 +219,7 @@ int TargetTable::addAid(const bb_ais_report &r)
 			t.ais_lon_deg = r.lon_deg;
 			const double d_m = detail::horizontalDistance_m(a.chart_lat_deg, a.chart_lon_deg, r.lat_deg,
 									r.lon_deg);
+			t.ais_offset_m = d_m;
 			t.ais_position_disagrees = d_m > params_.match_radius_m;
 		}
 	} else {

@@ -104,7 +104,7 @@ bool TargetTable::ageAid(AidEntry &a, uint64_t t_ns)
 		t.mmsi = 0;
 		t.ais_aid_type = 0;
 		t.virtual_aid = t.off_position = t.ais_position_disagrees = false;
-		t.ais_lat_deg = t.ais_lon_deg = NAN;
+		t.ais_lat_deg = t.ais_lon_deg = t.ais_offset_m = NAN;
 		t.ais_class = AisClass::kNone;
 		t.report_interval_s = NAN;
 		t.last_report_ns = 0;

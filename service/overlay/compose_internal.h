@@ -55,6 +55,20 @@ void drawRoutePanel(const Frame &f, const FrameInput &in, DrawList *out, Box *re
 void drawHeadingTape(const Frame &f, const OwnShipState &own, DrawList *out, Box *reserved);
 void drawStatePanel(const Frame &f, const FrameInput &in, DrawList *out, Box *reserved);
 
+// AIS aids to navigation (aton_symbols.cpp): the virtual aid's diamond in
+// the target's box; whether a target is an aid AIS reports; and the label
+// lines of its type 21 flags ("OFF POSITION", "virtual AIS AtoN", "AIS
+// AtoN, not charted", "AIS pos. differs 85 m"), each after a newline, or "".
+void virtualAidSymbol(const Box &b, float width, Rgba c, DrawList *out);
+bool isAisAid(const OverlayTarget &t);
+std::string aidFlagLines(const OverlayTarget &t);
+
+// The AIS safety text banner (safety_banner.cpp): its text (at most
+// MAX_LINES texts, then "+k more"), and the banner drawn top centre from
+// TOP_PX down, its box in RESERVED.
+std::string safetyBannerText(const std::vector<OverlaySafetyText> &msgs, int max_lines, int max_chars);
+void drawSafetyBanner(const Frame &f, const FrameInput &in, float top_px, DrawList *out, Box *reserved);
+
 std::string formatRange(double m);   // "850 m", "1.42 NM"
 std::string formatSpeedKn(double m_s);
 

@@ -39,8 +39,7 @@ std::string targetLabel(const OverlayTarget &t)
 			s += b;
 		}
 	}
-	if ((t.sources & kFromAis) && !(t.sources & kFromChart) && !t.is_ship && !t.is_aircraft)
-		s += "\nAIS only";
+	s += aidFlagLines(t);
 	if (t.is_ship && (t.sources & kFromRadar))
 		s += "\nAIS + radar";
 	if (t.is_radar && std::isfinite(t.age_s)) {
@@ -217,6 +216,11 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 		banner_box = {cam_.width() / 2.0f - sz.x / 2 - 10, 42, cam_.width() / 2.0f + sz.x / 2 + 10, 50 + sz.y + 10};
 		reserved.push_back(banner_box);
 	}
+	if (!in.safety.empty()) {
+		Box r;
+		drawSafetyBanner(f, in, banner.empty() ? 42.0f : banner_box.y1 + 4, out, &r);
+		reserved.push_back(r);
+	}
 
 	labels_.begin((float)cam_.width(), (float)cam_.height(), reserved);
 	const bool route_labels = p.valid && s_.route && in.route.valid;
@@ -256,8 +260,13 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 	}
 	for (const Placed &pl : placed) {
 		const OverlayTarget &t = *pl.t;
-		Rgba c = withAlpha(t.caution ? f.pal.caution : roleColour(f.pal, t.role), f.pal.world_alpha);
-		if (t.is_aircraft)
+		// An aid off position is in the caution colour: its mark is not
+		// where the chart (or its own report) puts the danger it marks.
+		const bool caution = t.caution || t.off_position;
+		Rgba c = withAlpha(caution ? f.pal.caution : roleColour(f.pal, t.role), f.pal.world_alpha);
+		if (t.virtual_aid)
+			virtualAidSymbol(pl.box, caution || t.selected ? 3.0f : 2.0f, c, out);
+		else if (t.is_aircraft)
 			aircraftSymbol(pl.box, t.selected ? 3.0f : 2.0f, c, out);
 		else if (t.is_radar)
 			radarSymbol(pl.box, t.caution || t.selected ? 3.0f : 2.0f, c, out);

@@ -5,6 +5,7 @@
 #include <bb/core/frames.h>
 #include <bb/core/geodesy.h>
 #include <bb/fusion/fusion_params.h>
+#include <bb/nav/safety_messages.h>
 #include <bb/nav/target_table.h>
 #include <bb/route/route_tracker.h>
 
@@ -176,6 +177,7 @@ overlay::OverlaySettings overlaySettingsFromConfig(const Config &c)
 	s.zoom_factor = o.zoom_factor;
 	s.zoom_max = o.zoom_max;
 	s.font_px = (float)o.font_px;
+	s.safety_lines = o.safety_text_lines;
 	return s;
 }
 
@@ -196,6 +198,10 @@ Pipeline::Pipeline(const Config &cfg, std::unique_ptr<FrameRenderer> renderer)
 	np.cpa_caution_m = cfg_.overlays.cpa_caution_m;
 	np.tcpa_caution_s = cfg_.overlays.tcpa_caution_s;
 	nav_->init(cfg_.charted_aids, np);
+	safety_ = std::make_unique<nav::SafetyMessageList>();
+	nav::SafetyListParams sp;
+	sp.expiry_s = cfg_.overlays.safety_text_expiry_s;
+	safety_->init(sp);
 	FrameRenderer *r = renderer_.get();
 	composer_ = std::make_unique<overlay::Composer>(
 		cameraModelFromConfig(cfg_), overlaySettingsFromConfig(cfg_),
@@ -226,6 +232,9 @@ Pipeline::Pipeline(const Config &cfg, std::unique_ptr<FrameRenderer> renderer)
 	input_sinks_.nmea.ais = [this](const bb_ais_report &a) {
 		st_.ais_reports++;
 		nav_->addAis(a);
+	};
+	input_sinks_.nmea.ais_text = [this](const ingest::AisSafetyText &m) {
+		safety_->add(m.mmsi, m.msg_type, m.dest_mmsi, m.own_mmsi, m.text, m.t_meas_ns);
 	};
 	// A radar reports once an antenna turn; own ship from the last frame
 	// (at most a frame interval old: centimetres at sea speeds) places it.
@@ -432,9 +441,34 @@ overlay::FrameInput Pipeline::frameInput(uint64_t t_ns)
 		o.tcpa_s = t.tcpa_s;
 		o.caution = d.reasons & nav::kShowCaution;
 		o.selected = d.reasons & nav::kShowSelected;
+		// Type 21's flags: what a stale AIS part said is not shown as
+		// current (a virtual aid stays a diamond: nothing is there to see).
+		const bool ais_now = (t.sources & nav::kSourceAis) && !t.ais_stale;
+		o.virtual_aid = t.kind == nav::TargetKind::kAid && t.virtual_aid;
+		o.off_position = ais_now && t.off_position;
+		o.ais_offset_m = ais_now && t.ais_position_disagrees ? t.ais_offset_m : NAN;
 		in.targets.push_back(o);
 	}
+	safetyInput(t_ns, &in);
 	return in;
+}
+
+void Pipeline::safetyInput(uint64_t t_ns, overlay::FrameInput *in)
+{
+	safety_->expire(t_ns);
+	for (const nav::SafetyMessage &m : safety_->active()) {
+		overlay::OverlaySafetyText o;
+		o.mmsi = m.mmsi;
+		// The name as the table knows it now: type 5 may come after the text.
+		if (const nav::Target *ship = nav_->findShip(m.mmsi))
+			o.name = nav::sanitizeAisText(ship->name, 20);
+		o.text = m.text;
+		o.age_s = t_ns > m.last_ns ? (double)(t_ns - m.last_ns) * 1e-9 : 0.0;
+		o.addressed = m.addressed;
+		o.dest_mmsi = m.dest_mmsi;
+		o.to_own = m.to_own;
+		in->safety.push_back(std::move(o));
+	}
 }
 
 int Pipeline::renderAndEmit(const uint8_t *rgb, int w, int h, uint64_t t_ns)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The AIS transponder's VDM output: class A reports (types 1 and 5), class B
-// (18 and 24 A/B), SAR aircraft (9, every 10 s) and aids to navigation (21), at the reporting intervals of
+// (18 and 24 A/B), SAR aircraft (9, every 10 s), aids to navigation (21) and
+// safety broadcasts (14, when the scenario says), at the reporting intervals of
 // ITU-R M.1371-5 table 1 (class A by speed and turning; class B "CS" 30 s;
 // AtoN 3 min; static data 6 min).
 #include <bb/sim/ais_encode.h>
@@ -188,6 +189,20 @@ std::string AisTalker::aid(const AidSpec &a, const Geodetic &pos, double t_s)
 	if (a.name.size() > 20) // a name extension: two sentences
 		link.seq_id = nextSeq();
 	encodeAisAidToNav(m, link, out);
+	return join(out);
+}
+
+std::string AisTalker::safetyBroadcast(const Target &t, const std::string &text)
+{
+	std::vector<std::string> out;
+	AisLink link;
+	link.channel = nextChannel();
+	AisSafetyBroadcast m;
+	m.mmsi = (uint32_t)t.mmsi;
+	m.text = text;
+	if (text.size() > 9) // more than one slot's worth: more than one sentence
+		link.seq_id = nextSeq();
+	encodeAisSafetyBroadcast(m, link, out);
 	return join(out);
 }
 

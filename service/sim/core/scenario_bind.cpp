@@ -247,6 +247,14 @@ void bindAis(Binder &b, AisSpec &c)
 	b.key("own_mmsi", c.own_mmsi).def(c.own_mmsi).range(0, 999999999).doc("Own ship MMSI for VDO; 0: none.");
 }
 
+void bindSafetyText(Binder &b, SafetyTextSpec &c)
+{
+	b.key("t_s", c.t_s).required().range(0, 1e6).unit("s").doc("Scenario time of the broadcast.");
+	b.key("text", c.text).required()
+		.check([](const std::string &s) { return !s.empty() && s.size() <= 161; }, "1 to 161 characters")
+		.doc("The text (6-bit ASCII: upper case, digits, punctuation; others are sent as '?').");
+}
+
 void bindTarget(Binder &b, Target &c)
 {
 	b.key("name", c.name).required().check(cfg::isNonEmpty, "a non-empty name").doc("Ship name (AIS).");
@@ -266,6 +274,8 @@ void bindTarget(Binder &b, Target &c)
 		.unit("deg/s").doc("Rate of turn at waypoints.");
 	b.key("altitude_m", c.altitude_m).def(c.altitude_m).range(0, 4094).unit("m")
 		.doc("SAR aircraft: height above the sea (AIS type 9 altitude).");
+	b.list("safety_texts", c.safety_texts, bindSafetyText).maxItems(20)
+		.doc("AIS safety related broadcasts (type 14) the target sends, each once at its t_s.");
 }
 
 void bindRadarTrack(Binder &b, RadarTrack &c)

@@ -29,7 +29,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock; // wall time for the statistics only
 
-enum class Ev { kImuSample, kFifoRead, kGnss, kHeading, kAisTarget, kAisStatic, kAisAid, kFrame, kTruthTick, kSpeedLog, kMru, kRadar };
+enum class Ev { kImuSample, kFifoRead, kGnss, kHeading, kAisTarget, kAisStatic, kAisAid, kAisSafety, kFrame, kTruthTick, kSpeedLog, kMru, kRadar };
 
 struct Event {
 	uint64_t t_ns;
@@ -393,6 +393,10 @@ private:
 				// A SAR aircraft sends no static data (type 9 only).
 				if (s_.targets[i].kind == TargetKind::kShip)
 					push(monoTime(t_static), Ev::kAisStatic, i);
+				// Safety texts: once each, at their time (index: target, text).
+				for (size_t k = 0; k < s_.targets[i].safety_texts.size(); k++)
+					if (s_.targets[i].safety_texts[k].t_s <= dur)
+						push(monoTime(s_.targets[i].safety_texts[k].t_s), Ev::kAisSafety, (uint64_t)i << 32 | k);
 			}
 			for (size_t i = 0; i < s_.aids.size(); i++)
 				if (s_.aids[i].mmsi != 0)
@@ -605,6 +609,12 @@ private:
 			st_.ais_messages++;
 			push(e.t_ns + 360ULL * 1000000000ULL, Ev::kAisStatic, e.index);
 			break;
+		case Ev::kAisSafety: {
+			const Target &tg = s_.targets[e.index >> 32];
+			ais_line_->send(e.t_ns, ais_->safetyBroadcast(tg, tg.safety_texts[e.index & 0xffffffffULL].text));
+			st_.ais_messages++;
+			break;
+		}
 		case Ev::kAisAid: {
 			const AidSpec &a = s_.aids[e.index];
 			const Geodetic g = world_.geodeticFromWorld(scene_.aids()[e.index].p_w_m);

@@ -438,4 +438,17 @@ int encodeAisAidToNav(const AisAidToNav &m, const AisLink &link, std::vector<std
 	return aisSentences(b, link, out);
 }
 
+int encodeAisSafetyBroadcast(const AisSafetyBroadcast &m, const AisLink &link, std::vector<std::string> &out)
+{
+	if (!headerOk(m.repeat, m.mmsi))
+		return -EINVAL;
+	if (m.text.empty() || m.text.size() > 161)
+		return -ERANGE;
+	AisBits b;
+	putHeader(b, 14, m.repeat, m.mmsi);
+	b.put(0, 2);                                          // [38,2] spare
+	b.putText(m.text, static_cast<int>(m.text.size())); // [40,6n]
+	return aisSentences(b, link, out);
+}
+
 } // namespace bb::sim

@@ -25,3 +25,6 @@ endif()
 # The planned route through the pipeline (the sample voyage's RTZ).
 bb_add_gtest(pipeline_route SOURCES test_pipeline_route.cpp LIBS bb_pipeline bb_route bb_sim bb_log bb_config)
 set_tests_properties(pipeline_route PROPERTIES TIMEOUT 1200)
+# AIS safety text from the simulator to the banner.
+bb_add_gtest(pipeline_ais_safety_text SOURCES test_pipeline_safety.cpp LIBS bb_pipeline bb_nav bb_sim bb_log bb_config)
+set_tests_properties(pipeline_ais_safety_text PROPERTIES TIMEOUT 1200)

@@ -182,6 +182,8 @@ struct OverlaysConfig {
 	double ais_max_range_m{};
 	double cpa_caution_m{};
 	double tcpa_caution_s{};
+	double safety_text_expiry_s{};
+	int safety_text_lines{};
 };
 
 struct DisplayOutput {

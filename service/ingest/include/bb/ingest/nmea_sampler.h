@@ -31,6 +31,20 @@
 
 namespace bb::ingest {
 
+// An AIS safety related text (type 12, addressed, or 14, broadcast) as it
+// was received. The text is the sender's and untrusted: service/nav's
+// SafetyMessageList sanitises it before anything shows it.
+struct AisSafetyText {
+	uint64_t t_meas_ns = 0;  // CLOCK_MONOTONIC ns: the first sentence's start, less the port's latency
+	uint16_t source = 0;     // index of the input in the configuration
+	uint32_t mmsi = 0;       // the sender
+	uint8_t msg_type = 0;    // 12 or 14
+	uint32_t dest_mmsi = 0;  // type 12's addressee; 0 for type 14
+	uint32_t own_mmsi = 0;   // own station's, learnt from its VDO sentences on this port; 0 if none yet
+	bool own = false;        // sent by own station (VDO)
+	std::string text;        // as decoded, at most BB_AIS_TEXT_MAX characters
+};
+
 struct SampleSink {
 	std::function<void(const bb_gnss_fix &)> gnss;
 	std::function<void(const bb_heading &)> heading;
@@ -39,6 +53,7 @@ struct SampleSink {
 	std::function<void(const bb_attitude &)> attitude;
 	std::function<void(const bb_ais_report &)> ais;
 	std::function<void(const bb_radar_target &)> radar; // TTM, TLL
+	std::function<void(const AisSafetyText &)> ais_text; // AIS types 12 and 14
 };
 
 struct NmeaSamplerConfig {
@@ -66,6 +81,8 @@ public:
 	const std::map<std::string, uint64_t> &sentences() const { return by_type_; }
 	const std::map<int, uint64_t> &aisTypes() const { return ais_types_; }
 	uint64_t aisRejected() const { return ais_rejected_; }
+	// Own station's MMSI from the VDO sentences seen; 0 if none yet.
+	uint32_t ownMmsi() const { return own_mmsi_; }
 	uint64_t fixes() const { return fixes_; }
 	uint64_t headings() const { return headings_; }
 	uint64_t waterSpeeds() const { return water_speeds_; }
@@ -77,6 +94,7 @@ private:
 	void sentence(const bb_nmea_sentence &s, uint64_t t_start_ns, const SampleSink &sink);
 	void gnssMessage(const bb_nmea_message &m, uint64_t t_start_ns, const SampleSink &sink);
 	void emitEpoch(const SampleSink &sink);
+	void safetyText(const bb_ais_msg &m, uint64_t t_start_ns, const SampleSink &sink);
 	// One sample of a single sentence (heading, water speed, rate of turn):
 	// numbered and sourced, counted, handed to its sink if there is one.
 	template <class Sample>
@@ -95,6 +113,7 @@ private:
 	bb_ais_assembler ais_;
 	std::map<std::string, uint64_t> by_type_;
 	std::map<int, uint64_t> ais_types_;
+	uint32_t own_mmsi_ = 0;
 	uint64_t ais_rejected_ = 0, fixes_ = 0, headings_ = 0, water_speeds_ = 0, rates_of_turn_ = 0, attitudes_ = 0,
 		 radar_targets_ = 0;
 	uint32_t gnss_seq_ = 0, heading_seq_ = 0, water_seq_ = 0, rot_seq_ = 0, attitude_seq_ = 0, ais_seq_ = 0,

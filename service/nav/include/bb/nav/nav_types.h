@@ -81,6 +81,7 @@ struct Target {
 	bool ais_stale = false;
 	bool stale = false;
 	bool ais_position_disagrees = false; // charted aid: AIS position farther than match_radius_m
+	double ais_offset_m = NAN;  // charted aid with an AIS position: from the chart's to the AIS one; else NAN
 
 	// Radar targets (kind kRadar): the radar's target number, and the AIS
 	// ship it was associated with at the last update() (0: none; then it is

@@ -26,6 +26,7 @@ struct TableCounters {
 	uint64_t out_of_order = 0;      // position older than the one held: not used
 	uint64_t no_position = 0;       // position report with "not available" position
 	uint64_t aids_matched = 0;      // AIS aids merged into a charted aid
+	uint64_t aids_uncharted = 0;    // AIS aids (MMSIs) with no charted aid to merge with: drawn "not charted"
 	uint64_t targets_lost = 0;      // removed by update()
 	uint64_t radar_reports = 0;     // addRadar() calls that placed a target
 	uint64_t radar_unplaced = 0;    // TTM without own position or a true bearing: not placed

@@ -41,6 +41,10 @@ struct OverlayTarget {
 	double cpa_m = NAN, tcpa_s = NAN;
 	bool caution = false;         // inside the CPA/TCPA caution zone
 	bool selected = false;
+	// Aids from AIS type 21 (docs/OVERLAY.md, "AIS aids to navigation"):
+	bool virtual_aid = false;     // no physical mark there: a diamond, never the box of a mark
+	bool off_position = false;    // the aid reports itself off position: symbol and flag in the caution colour
+	double ais_offset_m = NAN;    // a charted aid whose AIS position is beyond the match radius: how far; else NAN
 };
 
 struct OwnShipState {
@@ -83,6 +87,18 @@ struct OverlayRoute {
 	bool arrived = false;         // past the last waypoint
 };
 
+// An AIS safety related text in force (types 12 and 14), for the alert
+// banner; the text is sanitised already (service/nav SafetyMessageList).
+struct OverlaySafetyText {
+	uint32_t mmsi = 0;            // the sender
+	std::string name;             // the sender's name if the target table knows it; else ""
+	std::string text;
+	double age_s = 0;             // since it was last heard
+	bool addressed = false;       // type 12; else 14, broadcast
+	uint32_t dest_mmsi = 0;       // type 12's addressee
+	bool to_own = false;          // addressed to own ship
+};
+
 struct OverlaySettings {
 	bool highlight = true, zoom = true, grid = true, range_rings = true, trajectory = true;
 	bool horizon = true, heading_tape = true, state_panel = true, route = true;
@@ -100,6 +116,8 @@ struct OverlaySettings {
 	double zoom_factor = 4;
 	int zoom_max = 3;
 	float font_px = 15;
+	int safety_lines = 3;                // AIS safety texts shown at once, newest first; then "+k more"
+	int safety_chars = 120;              // of one text in the banner; longer ends in "..."
 };
 
 struct FrameInput {
@@ -110,6 +128,7 @@ struct FrameInput {
 	std::vector<OverlayTarget> targets;
 	int stale_targets = 0;               // AIS targets not drawn because they are stale
 	OverlayRoute route;                  // the planned route; not valid when none is loaded
+	std::vector<OverlaySafetyText> safety; // AIS safety texts in force, most recently heard first
 };
 
 } // namespace bb::overlay

@@ -30,7 +30,8 @@
 
 namespace bb::nav {
 class TargetTable;
-}
+class SafetyMessageList;
+} // namespace bb::nav
 namespace bb::route {
 struct Route;
 class RouteTracker;
@@ -108,6 +109,10 @@ public:
 	const PipelineStats &stats() const { return st_; }
 	const fusion::Fusion &fusion() const { return *fusion_; }
 	const ingest::InputLayer &inputs() const { return inputs_; }
+	// The navigational target table (its counters for the summaries).
+	const nav::TargetTable &targets() const { return *nav_; }
+	// The AIS safety texts in force (types 12, 14) as of the last frame.
+	const nav::SafetyMessageList &safetyTexts() const { return *safety_; }
 	const overlay::Composer::Stats &lastOverlay() const { return last_overlay_; }
 	// A one-line status ("ALIGNED | 1234 frames, 0 dropped | ...").
 	std::string statusLine() const;
@@ -116,11 +121,14 @@ private:
 	int renderAndEmit(const uint8_t *rgb, int w, int h, uint64_t t_ns);
 	overlay::FrameInput frameInput(uint64_t t_ns);
 	void routeInput(overlay::FrameInput *in);
+	// The AIS safety texts in force at T_NS into IN (expiring the old).
+	void safetyInput(uint64_t t_ns, overlay::FrameInput *in);
 
 	Config cfg_;
 	std::unique_ptr<FrameRenderer> renderer_;
 	std::unique_ptr<fusion::Fusion> fusion_;
 	std::unique_ptr<nav::TargetTable> nav_;
+	std::unique_ptr<nav::SafetyMessageList> safety_;
 	std::unique_ptr<overlay::Composer> composer_;
 	ingest::InputLayer inputs_;
 	ingest::InputLayer::Sinks input_sinks_;

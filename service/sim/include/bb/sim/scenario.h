@@ -238,6 +238,12 @@ struct AisSpec {
 	int64_t own_mmsi = 0;              // 0: no VDO of own ship
 };
 
+// A safety related text a target broadcasts once (AIS type 14) at t_s.
+struct SafetyTextSpec {
+	double t_s = 0;
+	std::string text;                  // 1..161 characters of 6-bit ASCII
+};
+
 struct Target {
 	std::string name;
 	TargetKind kind = TargetKind::kShip;
@@ -250,6 +256,7 @@ struct Target {
 	std::vector<Waypoint> route;       // at least 2
 	double max_rate_of_turn_deg_s = 0.5;
 	double altitude_m = 300;           // SAR aircraft: flies its route at this height (AIS type 9)
+	std::vector<SafetyTextSpec> safety_texts; // AIS targets: type 14 broadcasts
 };
 
 struct RadarTrack {

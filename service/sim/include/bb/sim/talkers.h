@@ -132,6 +132,8 @@ public:
 	// Type 9 of a SAR aircraft (every 10 s, M.1371-5 table 1).
 	std::string sarAircraft(const Target &t, double t_s, const Geodetic &pos, double sog_m_s, double cog_rad);
 	std::string aid(const AidSpec &a, const Geodetic &pos, double t_s);
+	// Type 14, a safety related broadcast of TEXT from target T.
+	std::string safetyBroadcast(const Target &t, const std::string &text);
 
 private:
 	char nextChannel();

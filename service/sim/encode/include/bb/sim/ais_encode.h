@@ -220,4 +220,13 @@ struct AisAidToNav {
 };
 int encodeAisAidToNav(const AisAidToNav &m, const AisLink &link, std::vector<std::string> &out);
 
+// Message 14: safety related broadcast, 40 bits and 6 bits a character
+// (M.1371-5 table 62), 1..161 characters; longer or empty is -ERANGE.
+struct AisSafetyBroadcast {
+	int repeat = 0;
+	uint32_t mmsi = 0;
+	std::string text;
+};
+int encodeAisSafetyBroadcast(const AisSafetyBroadcast &m, const AisLink &link, std::vector<std::string> &out);
+
 } // namespace bb::sim
