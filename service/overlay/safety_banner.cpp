@@ -25,7 +25,10 @@ std::string safetyBannerText(const std::vector<OverlaySafetyText> &msgs, int max
 		if (m.addressed) {
 			// A bridge sees every text on the link; one for another ship
 			// is shown too, with its addressee.
-			std::snprintf(b, sizeof b, " to %s", m.to_own ? "own ship" : std::to_string(m.dest_mmsi).c_str());
+			if (m.to_own)
+				std::snprintf(b, sizeof b, " to own ship");
+			else
+				std::snprintf(b, sizeof b, " to %09u", (unsigned)m.dest_mmsi);
 			line += b;
 		}
 		std::string text = m.text;

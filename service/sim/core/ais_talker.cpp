@@ -200,7 +200,8 @@ std::string AisTalker::safetyBroadcast(const Target &t, const std::string &text)
 	AisSafetyBroadcast m;
 	m.mmsi = (uint32_t)t.mmsi;
 	m.text = text;
-	if (text.size() > 9) // more than one slot's worth: more than one sentence
+	// More bits than one sentence carries: fragments with a sequence id.
+	if (40 + 6 * text.size() > 6 * (size_t)kAisMaxPayloadChars)
 		link.seq_id = nextSeq();
 	encodeAisSafetyBroadcast(m, link, out);
 	return join(out);

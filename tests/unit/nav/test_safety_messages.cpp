@@ -25,6 +25,30 @@ TEST(NavSafetyText, SanitisingKeepsPrintableAsciiOnly)
 	EXPECT_EQ(s, std::string(17, 'X') + "...");
 }
 
+TEST(NavSafetyText, ArbitraryBytesNeverGetThrough)
+{
+	// Fuzz-like: random bytes of random lengths (a fixed seed) come out as
+	// printable ASCII within the cap, or are rejected; never a crash.
+	uint32_t x = 12345;
+	auto next = [&x]() { return x = x * 1664525u + 1013904223u; };
+	SafetyMessageList l;
+	ASSERT_EQ(l.init({}), 0);
+	for (int i = 0; i < 2000; i++) {
+		std::string raw(next() % 400, '\0');
+		for (char &c : raw)
+			c = (char)(next() >> 24);
+		const std::string s = sanitizeAisText(raw, 161);
+		ASSERT_LE(s.size(), 161u);
+		for (char c : s)
+			ASSERT_TRUE(c >= 0x20 && c <= 0x7e) << (int)c;
+		const int r = l.add(710000000 + (next() % 5), 14, 0, 0, raw, kT0_ns + (uint64_t)i * kSec_ns);
+		ASSERT_TRUE(r == 0 || r == 1 || r == -EINVAL);
+	}
+	EXPECT_LE(l.active().size(), l.params().max_messages);
+	for (const SafetyMessage &m : l.active())
+		EXPECT_LE(m.text.size(), 161u);
+}
+
 TEST(NavSafetyText, RepeatOfTheSameTextRefreshesInsteadOfDuplicating)
 {
 	SafetyMessageList l;

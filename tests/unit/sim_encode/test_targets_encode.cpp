@@ -270,3 +270,35 @@ TEST(TllEncode, OurParserReadsBackEveryField)
 	EXPECT_EQ(encodeTll(f, "RA", s), -ERANGE);
 	EXPECT_TRUE(s.empty());
 }
+
+TEST(SafetyBroadcastEncode, OurDecoderReadsBackTheText)
+{
+	// A type 14 as long as five slots allow, in three sentences, and a short one.
+	AisSafetyBroadcast m;
+	m.mmsi = 710001234;
+	m.text = "BUOY CANAL 5 ADRIFT, NAVIGATE WITH CAUTION. " + std::string(117, 'X');
+	ASSERT_EQ(m.text.size(), 161u);
+	AisLink link;
+	link.seq_id = 3;
+	std::vector<std::string> s;
+	ASSERT_EQ(encodeAisSafetyBroadcast(m, link, s), 3); // 40 + 966 bits: 168 payload characters
+	EXPECT_EQ(s.size(), 3u);
+	bb_ais_msg d;
+	ASSERT_TRUE(decodeAis(s, &d));
+	EXPECT_EQ(d.type, 14);
+	EXPECT_EQ(d.mmsi, 710001234u);
+	EXPECT_EQ(d.safety.dest_mmsi, 0u);
+	EXPECT_STREQ(d.safety.text, m.text.c_str());
+	s.clear();
+	m.text = "DIVERS DOWN";
+	ASSERT_EQ(encodeAisSafetyBroadcast(m, AisLink{}, s), 1);
+	ASSERT_TRUE(decodeAis(s, &d));
+	EXPECT_STREQ(d.safety.text, "DIVERS DOWN");
+	// Empty or beyond five slots: refused, nothing written.
+	s.clear();
+	m.text = "";
+	EXPECT_EQ(encodeAisSafetyBroadcast(m, AisLink{}, s), -ERANGE);
+	m.text = std::string(162, 'X');
+	EXPECT_EQ(encodeAisSafetyBroadcast(m, AisLink{}, s), -ERANGE);
+	EXPECT_TRUE(s.empty());
+}
