@@ -4,10 +4,12 @@
 // recording goes through the production path (recorded config,
 // RecordingRouter, the AIS sampler, Pipeline), and the overlay raises the
 // alert banner with the sender's MMSI and name, the text and its age; a
-// second broadcast of the same text refreshes the line.
+// second broadcast of the same text refreshes the line. And the table's
+// count of AIS aids the chart does not have.
 #include "voyage_util.h"
 
 #include <bb/nav/safety_messages.h>
+#include <bb/nav/target_table.h>
 
 #include <gtest/gtest.h>
 
@@ -83,4 +85,8 @@ TEST(PipelineSafetyText, BroadcastFromTheSimulatorIsRaisedOnScreen)
 	EXPECT_EQ(c.received, 2u);
 	EXPECT_EQ(c.refreshed, 1u);
 	EXPECT_EQ(p.safetyTexts().active().size(), 1u);
+	// The voyage's AIS aids (all heard within 10 s): CANAL 2 and 5 merged
+	// with their charted aids, the virtual wreck not on the chart.
+	EXPECT_EQ(p.targets().counters().aids_matched, 2u);
+	EXPECT_EQ(p.targets().counters().aids_uncharted, 1u);
 }
