@@ -55,4 +55,37 @@ std::string aidFlagLines(const OverlayTarget &t)
 	return s;
 }
 
+void colourLabelLine(const Frame &f, const std::string &line, Rgba colour, DrawList *out)
+{
+	if (out->texts.empty())
+		return;
+	Text &label = out->texts.back();
+	const std::string key = "\n" + line;
+	const size_t at = label.utf8.find(key);
+	if (at == std::string::npos)
+		return;
+	// The line's top: k lines below the first, k the lines before it (every
+	// line is as high as the renderer's line height, so the difference of
+	// the heights of k + 1 lines and of one line is k of them).
+	const std::string before = label.utf8.substr(0, at);
+	const float one = (*f.measure)("X", label.size_px, label.bold).y;
+	const float k_lines = (*f.measure)(before + "\nX", label.size_px, label.bold).y;
+	Text over;
+	over.utf8 = line;
+	over.pos = {label.pos.x, label.pos.y + (k_lines - one)};
+	over.anchor = label.anchor;
+	over.size_px = label.size_px;
+	over.bold = true;
+	over.colour = colour;
+	over.padding_px = 0;
+	// In the label the line becomes spaces at least as wide, so that its
+	// background still covers it and nothing shows beneath the colour.
+	const float w = (*f.measure)(line, label.size_px, true).x;
+	std::string blank;
+	while ((*f.measure)(blank, label.size_px, label.bold).x < w && blank.size() < 4 * line.size())
+		blank += ' ';
+	label.utf8.replace(at + 1, line.size(), blank);
+	out->texts.push_back(over);
+}
+
 } // namespace bb::overlay::detail

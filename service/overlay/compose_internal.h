@@ -62,6 +62,10 @@ void drawStatePanel(const Frame &f, const FrameInput &in, DrawList *out, Box *re
 void virtualAidSymbol(const Box &b, float width, Rgba c, DrawList *out);
 bool isAisAid(const OverlayTarget &t);
 std::string aidFlagLines(const OverlayTarget &t);
+// The label just drawn (out->texts.back()) with its line LINE in COLOUR:
+// the line is blanked in the label and drawn over it, bold. Nothing if the
+// label has no such line.
+void colourLabelLine(const Frame &f, const std::string &line, Rgba colour, DrawList *out);
 
 // The AIS safety text banner (safety_banner.cpp): its text (at most
 // MAX_LINES texts, then "+k more"), and the banner drawn top centre from

@@ -291,6 +291,8 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 		tx.background = withAlpha(f.pal.text_bg, f.pal.world_alpha);
 		tx.padding_px = pad;
 		out->texts.push_back(tx);
+		if (t.off_position)
+			colourLabelLine(f, "OFF POSITION", withAlpha(f.pal.caution, f.pal.world_alpha), out);
 		st.labels++;
 		if (leader) {
 			Polyline l;

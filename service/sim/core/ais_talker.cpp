@@ -186,6 +186,7 @@ std::string AisTalker::aid(const AidSpec &a, const Geodetic &pos, double t_s)
 	m.epfd = 7; // surveyed
 	m.utc_second = (int)(((start_utc_ns_ + (int64_t)(t_s * 1e9)) / 1000000000LL) % 60);
 	m.virtual_aid = a.virtual_aid;
+	m.off_position = a.off_position;
 	if (a.name.size() > 20) // a name extension: two sentences
 		link.seq_id = nextSeq();
 	encodeAisAidToNav(m, link, out);

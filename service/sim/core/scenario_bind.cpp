@@ -314,6 +314,8 @@ void bindAid(Binder &b, AidSpec &c)
 	b.key("height_m", c.height_m).def(c.height_m).range(0.3, 30).unit("m").doc("Body height above the waterline.");
 	b.key("diameter_m", c.diameter_m).def(c.diameter_m).range(0.1, 10).unit("m").doc("Body diameter.");
 	b.key("virtual", c.virtual_aid).def(c.virtual_aid).doc("A virtual AIS aid: reported, not drawn.");
+	b.key("off_position", c.off_position).def(c.off_position)
+		.doc("AIS aids: type 21 reports with the off-position flag set (the aid is drawn where it is).");
 	b.key("light", c.light_character).def(c.light_character)
 		.doc("Light character, e.g. 'Fl(2) R 6s', 'Q G', 'Iso W 4s', 'F Y'; empty: unlit.");
 	b.key("aid_type", c.aid_type).def(c.aid_type).range(0, 31).doc("AIS aid type code; 0: from the category.");

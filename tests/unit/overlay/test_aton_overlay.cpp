@@ -153,10 +153,29 @@ TEST(AtonOverlay, OffPositionIsFlaggedInTheCautionColour)
 	EXPECT_TRUE(sameColour(d.dl.lines[0].colour, pal.danger));
 	t.off_position = true;
 	d = compose(t);
-	EXPECT_NE(d.label.find("\nOFF POSITION"), std::string::npos) << d.label;
 	ASSERT_FALSE(d.dl.lines.empty());
 	for (const Polyline &l : d.dl.lines)
 		EXPECT_TRUE(sameColour(l.colour, pal.caution));
+	// The label's third line is OFF POSITION in the caution colour, drawn
+	// over the label (after it) where the label has left it blank.
+	ASSERT_FALSE(d.label.empty());
+	EXPECT_EQ(d.label.find("OFF POSITION"), std::string::npos) << d.label;
+	EXPECT_NE(d.label.find("\n     "), std::string::npos) << d.label;
+	const Text *label = nullptr, *flag = nullptr;
+	for (const Text &x : d.dl.texts) {
+		if (x.utf8.find("WRECK") != std::string::npos)
+			label = &x;
+		if (x.utf8 == "OFF POSITION")
+			flag = &x;
+	}
+	ASSERT_NE(label, nullptr);
+	ASSERT_NE(flag, nullptr);
+	EXPECT_GT(flag, label);
+	EXPECT_TRUE(sameColour(flag->colour, pal.caution));
+	EXPECT_TRUE(flag->bold);
+	EXPECT_FLOAT_EQ(flag->pos.x, label->pos.x);
+	// Two lines (name, range) above it: 15 px font, 1.25 em a line.
+	EXPECT_FLOAT_EQ(flag->pos.y, label->pos.y + 2 * 1.25f * 15);
 }
 
 TEST(AtonOverlay, UnchartedAisAidSaysItIsNotOnTheChart)

@@ -289,6 +289,7 @@ struct AidSpec {
 	double height_m = 3.0;             // above the waterline
 	double diameter_m = 1.8;
 	bool virtual_aid = false;          // AIS only: nothing to see
+	bool off_position = false;         // type 21's off-position flag set (its monitoring says it has moved)
 	std::string light_character;       // e.g. "Fl(2) R 6s"; empty: unlit
 	int aid_type = 0;                  // AIS type 21 code; 0: from the category
 };
