@@ -43,8 +43,7 @@ std::string targetLabel(const OverlayTarget &t)
 	const std::string light = lightLabelLine(t);
 	if (!light.empty())
 		s += "\n" + light;
-	if ((t.sources & kFromAis) && !(t.sources & kFromChart) && !t.is_ship && !t.is_aircraft)
-		s += "\nAIS only";
+	s += aidFlagLines(t);
 	if (t.is_ship && (t.sources & kFromRadar))
 		s += "\nAIS + radar";
 	if (t.is_radar && std::isfinite(t.age_s)) {
@@ -223,6 +222,11 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 		banner_box = {cam_.width() / 2.0f - sz.x / 2 - 10, 42, cam_.width() / 2.0f + sz.x / 2 + 10, 50 + sz.y + 10};
 		reserved.push_back(banner_box);
 	}
+	if (!in.safety.empty()) {
+		Box r;
+		drawSafetyBanner(f, in, banner.empty() ? 42.0f : banner_box.y1 + 4, out, &r);
+		reserved.push_back(r);
+	}
 
 	labels_.begin((float)cam_.width(), (float)cam_.height(), reserved);
 	const bool route_labels = p.valid && s_.route && in.route.valid;
@@ -266,8 +270,13 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 	}
 	for (const Placed &pl : placed) {
 		const OverlayTarget &t = *pl.t;
-		Rgba c = withAlpha(t.caution ? f.pal.caution : roleColour(f.pal, t.role), f.pal.world_alpha);
-		if (t.is_aircraft)
+		// An aid off position is in the caution colour: its mark is not
+		// where the chart (or its own report) puts the danger it marks.
+		const bool caution = t.caution || t.off_position;
+		Rgba c = withAlpha(caution ? f.pal.caution : roleColour(f.pal, t.role), f.pal.world_alpha);
+		if (t.virtual_aid)
+			virtualAidSymbol(pl.box, caution || t.selected ? 3.0f : 2.0f, c, out);
+		else if (t.is_aircraft)
 			aircraftSymbol(pl.box, t.selected ? 3.0f : 2.0f, c, out);
 		else if (t.is_radar)
 			radarSymbol(pl.box, t.caution || t.selected ? 3.0f : 2.0f, c, out);
@@ -292,6 +301,8 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 		tx.background = withAlpha(f.pal.text_bg, f.pal.world_alpha);
 		tx.padding_px = pad;
 		out->texts.push_back(tx);
+		if (t.off_position)
+			colourLabelLine(f, "OFF POSITION", withAlpha(f.pal.caution, f.pal.world_alpha), out);
 		st.labels++;
 		if (leader) {
 			Polyline l;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The AIS transponder's VDM output: class A reports (types 1 and 5), class B
-// (18 and 24 A/B), SAR aircraft (9, every 10 s) and aids to navigation (21), at the reporting intervals of
+// (18 and 24 A/B), SAR aircraft (9, every 10 s), aids to navigation (21) and
+// safety broadcasts (14, when the scenario says), at the reporting intervals of
 // ITU-R M.1371-5 table 1 (class A by speed and turning; class B "CS" 30 s;
 // AtoN 3 min; static data 6 min).
 #include <bb/sim/ais_encode.h>
@@ -185,9 +186,25 @@ std::string AisTalker::aid(const AidSpec &a, const Geodetic &pos, double t_s)
 	m.epfd = 7; // surveyed
 	m.utc_second = (int)(((start_utc_ns_ + (int64_t)(t_s * 1e9)) / 1000000000LL) % 60);
 	m.virtual_aid = a.virtual_aid;
+	m.off_position = a.off_position;
 	if (a.name.size() > 20) // a name extension: two sentences
 		link.seq_id = nextSeq();
 	encodeAisAidToNav(m, link, out);
+	return join(out);
+}
+
+std::string AisTalker::safetyBroadcast(const Target &t, const std::string &text)
+{
+	std::vector<std::string> out;
+	AisLink link;
+	link.channel = nextChannel();
+	AisSafetyBroadcast m;
+	m.mmsi = (uint32_t)t.mmsi;
+	m.text = text;
+	// More bits than one sentence carries: fragments with a sequence id.
+	if (40 + 6 * text.size() > 6 * (size_t)kAisMaxPayloadChars)
+		link.seq_id = nextSeq();
+	encodeAisSafetyBroadcast(m, link, out);
 	return join(out);
 }
 

@@ -257,6 +257,14 @@ void bindAis(Binder &b, AisSpec &c)
 	b.key("own_mmsi", c.own_mmsi).def(c.own_mmsi).range(0, 999999999).doc("Own ship MMSI for VDO; 0: none.");
 }
 
+void bindSafetyText(Binder &b, SafetyTextSpec &c)
+{
+	b.key("t_s", c.t_s).required().range(0, 1e6).unit("s").doc("Scenario time of the broadcast.");
+	b.key("text", c.text).required()
+		.check([](const std::string &s) { return !s.empty() && s.size() <= 161; }, "1 to 161 characters")
+		.doc("The text (6-bit ASCII: upper case, digits, punctuation; others are sent as '?').");
+}
+
 void bindTarget(Binder &b, Target &c)
 {
 	b.key("name", c.name).required().check(cfg::isNonEmpty, "a non-empty name").doc("Ship name (AIS).");
@@ -276,6 +284,8 @@ void bindTarget(Binder &b, Target &c)
 		.unit("deg/s").doc("Rate of turn at waypoints.");
 	b.key("altitude_m", c.altitude_m).def(c.altitude_m).range(0, 4094).unit("m")
 		.doc("SAR aircraft: height above the sea (AIS type 9 altitude).");
+	b.list("safety_texts", c.safety_texts, bindSafetyText).maxItems(20)
+		.doc("AIS safety related broadcasts (type 14) the target sends, each once at its t_s.");
 }
 
 void bindRadarTrack(Binder &b, RadarTrack &c)
@@ -340,6 +350,8 @@ void bindAid(Binder &b, AidSpec &c)
 	b.key("height_m", c.height_m).def(c.height_m).range(0.3, 30).unit("m").doc("Body height above the waterline.");
 	b.key("diameter_m", c.diameter_m).def(c.diameter_m).range(0.1, 10).unit("m").doc("Body diameter.");
 	b.key("virtual", c.virtual_aid).def(c.virtual_aid).doc("A virtual AIS aid: reported, not drawn.");
+	b.key("off_position", c.off_position).def(c.off_position)
+		.doc("AIS aids: type 21 reports with the off-position flag set (the aid is drawn where it is).");
 	b.key("light", c.light_character).def(c.light_character)
 		.doc("Light character, e.g. 'Fl(2) R 6s', 'Q G', 'Iso W 4s', 'F Y'; empty: unlit.");
 	b.key("aid_type", c.aid_type).def(c.aid_type).range(0, 31).doc("AIS aid type code; 0: from the category.");

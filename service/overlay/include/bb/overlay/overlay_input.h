@@ -43,6 +43,10 @@ struct OverlayTarget {
 	bool caution = false;         // inside the CPA/TCPA caution zone
 	bool selected = false;
 	OverlayLight light;           // charted aids: the light on it ("" character: unlit)
+	// Aids from AIS type 21 (docs/OVERLAY.md, "AIS aids to navigation"):
+	bool virtual_aid = false;     // no physical mark there: a diamond, never the box of a mark
+	bool off_position = false;    // the aid reports itself off position: symbol and flag in the caution colour
+	double ais_offset_m = NAN;    // a charted aid whose AIS position is beyond the match radius: how far; else NAN
 };
 
 struct OwnShipState {
@@ -85,6 +89,18 @@ struct OverlayRoute {
 	bool arrived = false;         // past the last waypoint
 };
 
+// An AIS safety related text in force (types 12 and 14), for the alert
+// banner; the text is sanitised already (service/nav SafetyMessageList).
+struct OverlaySafetyText {
+	uint32_t mmsi = 0;            // the sender
+	std::string name;             // the sender's name if the target table knows it; else ""
+	std::string text;
+	double age_s = 0;             // since it was last heard
+	bool addressed = false;       // type 12; else 14, broadcast
+	uint32_t dest_mmsi = 0;       // type 12's addressee
+	bool to_own = false;          // addressed to own ship
+};
+
 struct OverlaySettings {
 	bool highlight = true, zoom = true, grid = true, range_rings = true, trajectory = true;
 	bool horizon = true, heading_tape = true, state_panel = true, route = true;
@@ -102,6 +118,8 @@ struct OverlaySettings {
 	double zoom_factor = 4;
 	int zoom_max = 3;
 	float font_px = 15;
+	int safety_lines = 3;                // AIS safety texts shown at once, newest first; then "+k more"
+	int safety_chars = 120;              // of one text in the banner; longer ends in "..."
 };
 
 struct FrameInput {
@@ -116,6 +134,7 @@ struct FrameInput {
 	// fix); INT64_MIN when not: the lights' flash phase (docs/OVERLAY.md).
 	int64_t t_utc_ns = INT64_MIN;
 	OverlayChart chart;                  // the chart in use; not loaded when none is
+	std::vector<OverlaySafetyText> safety; // AIS safety texts in force, most recently heard first
 };
 
 } // namespace bb::overlay

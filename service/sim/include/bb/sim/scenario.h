@@ -244,6 +244,12 @@ struct AisSpec {
 	int64_t own_mmsi = 0;              // 0: no VDO of own ship
 };
 
+// A safety related text a target broadcasts once (AIS type 14) at t_s.
+struct SafetyTextSpec {
+	double t_s = 0;
+	std::string text;                  // 1..161 characters of 6-bit ASCII
+};
+
 struct Target {
 	std::string name;
 	TargetKind kind = TargetKind::kShip;
@@ -256,6 +262,7 @@ struct Target {
 	std::vector<Waypoint> route;       // at least 2
 	double max_rate_of_turn_deg_s = 0.5;
 	double altitude_m = 300;           // SAR aircraft: flies its route at this height (AIS type 9)
+	std::vector<SafetyTextSpec> safety_texts; // AIS targets: type 14 broadcasts
 };
 
 struct RadarTrack {
@@ -302,6 +309,7 @@ struct AidSpec {
 	double height_m = 3.0;             // above the waterline
 	double diameter_m = 1.8;
 	bool virtual_aid = false;          // AIS only: nothing to see
+	bool off_position = false;         // type 21's off-position flag set (its monitoring says it has moved)
 	std::string light_character;       // e.g. "Fl(2) R 6s"; empty: unlit
 	int aid_type = 0;                  // AIS type 21 code; 0: from the category
 };
