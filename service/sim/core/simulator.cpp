@@ -189,6 +189,13 @@ std::string installationYaml(const Scenario &s, const WorldScene &scene)
 		ca.light = a.light_character; // checked by the scenario loader with the same parser
 		c.charted_aids.push_back(ca);
 	}
+	// The scenario's chart is the installation's: the box loads the same
+	// cell (replay resolves it against the recorded path, the scenario's).
+	if (!s.chart.path.empty()) {
+		ChartSource src;
+		src.path = s.chart.path;
+		c.charts.push_back(src);
+	}
 	return configToYaml(c);
 }
 
@@ -266,7 +273,9 @@ private:
 							    {"clock_mono_ns", std::to_string(o_.t0_mono_ns)},
 							    {"clock_utc_ns", std::to_string(start_utc)},
 							    {"clock_uncertainty_ns", "0"}});
-		writer_.addMetadata(rec::kConfigMetadata, {{"path", "(simulated installation)"}, {"yaml", installationYaml(s_, scene_)}});
+		// A chart in the installation is relative to the scenario's folder.
+		const std::string config_path = s_.chart.path.empty() ? "(simulated installation)" : o_.scenario_path;
+		writer_.addMetadata(rec::kConfigMetadata, {{"path", config_path}, {"yaml", installationYaml(s_, scene_)}});
 		writer_.addMetadata(rec::kScenarioMetadata, {{"path", o_.scenario_path}, {"yaml", o_.scenario_text}});
 
 		// Serial ports: talkers that name the same port share its line.
