@@ -6,6 +6,8 @@
 #include <bb/config/config.h>
 #include <bb/route/route_io.h>
 
+#include <cstdio>
+
 namespace bb::app {
 
 bool loadConfiguredFiles(const std::string &config_path, Config *cfg, std::ostream &err, std::ostream *info,
@@ -43,14 +45,23 @@ bool loadConfiguredFiles(const std::string &config_path, Config *cfg, std::ostre
 	// (they are the installer's), else A.
 	const IalaRegion region = cfg->charted_aids.empty() ? IalaRegion::kA : cfg->charted_aids.front().region;
 	const size_t configured = cfg->charted_aids.size();
-	cfg->charted_aids = chart::aidsOf(chart::mergeChartedAids(cfg->charted_aids, set, region));
-	if (info)
+	const std::vector<chart::ChartedAidEntry> merged = chart::mergeChartedAids(cfg->charted_aids, set, region);
+	cfg->charted_aids = chart::aidsOf(merged);
+	if (info) {
 		for (const chart::Cell &c : set.cells)
 			*info << c.meta.path << ": chart ok (edition " << c.meta.edition << ", update "
 			      << c.meta.update << ", " << c.aids.size() << " aids)\n";
-	if (info)
 		*info << "charted aids: " << configured << " configured, "
 		      << cfg->charted_aids.size() - configured << " from the charts\n";
+		// Each with where it comes from: the installer sees which of
+		// bridgebox.yaml's aids stand in for (or beside) the chart's.
+		for (const chart::ChartedAidEntry &e : merged) {
+			char pos[64];
+			std::snprintf(pos, sizeof pos, "%.7f %.7f", e.aid.lat_deg, e.aid.lon_deg);
+			*info << "  " << e.aid.name << ": " << enumName(e.aid.type) << " at " << pos
+			      << (e.aid.light.empty() ? "" : ", light " + e.aid.light) << " (" << e.source << ")\n";
+		}
+	}
 	if (charts)
 		*charts = std::move(set);
 	return true;
