@@ -1,10 +1,16 @@
 // SPDX-License-Identifier: MIT
 // bench_chart CELL.000 [GRID_CELL_DEG]: the chart index's range-and-sector query on 10^5
 // synthetic features against the brute-force scan of the same items (the
-// peer, in the same run), and the load time of a real S-57 cell.
+// peer, in the same run), the pipeline's per-frame chart path (query, the
+// overlay's input, the composer drawing it) with the grid and with the
+// scan, and the load time of a real S-57 cell.
 // Prints "key value" lines for tools/bench.sh.
 #include <bb/chart/chart_index.h>
 #include <bb/chart/chart_loader.h>
+#include <bb/core/frames.h>
+#include <bb/core/geodesy.h>
+#include <bb/overlay/composer.h>
+#include <bb/pipeline/chart_view.h>
 
 #include <algorithm>
 #include <chrono>
@@ -31,8 +37,8 @@ double median(std::vector<double> v)
 }
 
 // 10^5 features over 1 x 1 deg about 47 N (110 x 76 km, a harbour
-// approach's density and more): 70 % points (aids, dangers), 30 % lines of
-// four segments about 400 m long (shoreline, piers).
+// approach's density and more): 70 % points (aids and wrecks, half each),
+// 30 % lines of four segments about 400 m long (shoreline, piers).
 ChartSet syntheticSet(int n, std::mt19937 &rng)
 {
 	std::uniform_real_distribution<double> lat(47.0, 48.0), lon(-123.0, -122.0), step(-0.003, 0.003);
@@ -40,6 +46,14 @@ ChartSet syntheticSet(int n, std::mt19937 &rng)
 	set.cells.resize(1);
 	Cell &c = set.cells[0];
 	for (int i = 0; i < n; i++) {
+		if (i % 10 < 7 && i % 2 == 1) {
+			Danger d;
+			d.id.object_class = "WRECKS";
+			d.geometry.parts.push_back({{{lat(rng), lon(rng)}}, false});
+			d.valsou_m = 1.0 + double(i % 30); // a third shallower than a 7 m safety depth
+			c.dangers.push_back(std::move(d));
+			continue;
+		}
 		if (i % 10 < 7) {
 			Aid a;
 			a.id.object_class = "BOYLAT";
@@ -61,6 +75,74 @@ ChartSet syntheticSet(int n, std::mt19937 &rng)
 		c.shapes.push_back(std::move(s));
 	}
 	return set;
+}
+
+
+// The per-frame path of the pipeline (docs/CHART.md, "Per frame"): a
+// camera 30 m up at a random place and heading, the chart query within
+// 3 km and the lens's field (bb::pipeline::chartView), and the composer
+// drawing what it found (every other symbol off: only the chart's cost).
+// Median microseconds per frame over FRAMES frames, with the brute-force
+// query as the peer.
+struct FrameCost {
+	double view_us = 0, compose_us = 0, dangers = 0, lines = 0, lines_points = 0;
+};
+
+bb::pose::PoseEstimate cameraPose(const LatLon &at, double heading_deg)
+{
+	using namespace bb;
+	pose::PoseEstimate p;
+	p.valid = true;
+	p.has_tilt = true;
+	p.mode = pose::FusionMode::kAligned;
+	p.heading_deg = heading_deg;
+	const double h = deg2rad(heading_deg);
+	const Eigen::Matrix3d R_n_s =
+		(Eigen::Matrix3d() << std::cos(h), -std::sin(h), 0, std::sin(h), std::cos(h), 0, 0, 0, 1).finished();
+	const Eigen::Matrix3d R_s_c = (Eigen::Matrix3d() << 0, 0, 1, -1, 0, 0, 0, -1, 0).finished();
+	p.R_e_s = rotationEcefFromNed(at.lat_deg, at.lon_deg) * R_n_s * rotationShipFromBody().transpose();
+	p.R_e_c = p.R_e_s * R_s_c;
+	p.p_e_ec_m = geodeticToEcef({at.lat_deg, at.lon_deg, 30.0});
+	p.p_e_es_m = p.p_e_ec_m;
+	p.sigma_att_ned_deg = Eigen::Vector3d::Constant(0.05);
+	return p;
+}
+
+FrameCost frameCost(const ChartSet &set, const ChartIndex &idx, const std::vector<std::pair<LatLon, double>> &frames,
+		    bool brute_force)
+{
+	using namespace bb;
+	const CameraModel cam(1920, 1080, 1000, 1000, 960, 540, {0, 0, 0, 0, 0});
+	overlay::OverlaySettings s;
+	s.grid = s.range_rings = s.trajectory = s.horizon = s.heading_tape = s.state_panel = s.zoom = false;
+	overlay::Composer comp(cam, s, [](const std::string &t, float px, bool) {
+		return overlay::Vec2{0.55f * px * (float)t.size(), 1.25f * px};
+	});
+	std::vector<Hit> hits;
+	overlay::FrameInput in;
+	overlay::DrawList dl;
+	std::vector<double> view_us, compose_us;
+	FrameCost c;
+	for (const auto &[at, heading] : frames) {
+		in.pose = cameraPose(at, heading);
+		const Clock::time_point t0 = Clock::now();
+		pipeline::chartView(set, idx, at, 3000.0, pipeline::cameraSector(in.pose, cam), brute_force, &hits,
+				    &in.dangers, &in.chart_lines);
+		const Clock::time_point t1 = Clock::now();
+		comp.compose(in, &dl);
+		compose_us.push_back(secondsSince(t1) * 1e6);
+		view_us.push_back(std::chrono::duration<double>(t1 - t0).count() * 1e6);
+		c.dangers += double(in.dangers.size());
+		c.lines += double(in.chart_lines.size());
+		for (const auto &l : in.chart_lines)
+			c.lines_points += double(l.points.size());
+	}
+	c.view_us = median(view_us);
+	c.compose_us = median(compose_us);
+	c.dangers /= double(frames.size());
+	c.lines /= double(frames.size());
+	c.lines_points /= double(frames.size());
+	return c;
 }
 
 } // namespace
@@ -118,6 +200,13 @@ int main(int argc, char **argv)
 		return 1;
 	}
 
+	// The per-frame path on 500 frames at random places and headings.
+	std::vector<std::pair<LatLon, double>> frames;
+	for (int i = 0; i < 500; i++)
+		frames.push_back({{lat(rng), lon(rng)}, dir(rng)});
+	const FrameCost fc = frameCost(set, idx, frames, false);
+	const FrameCost fb = frameCost(set, idx, frames, true);
+
 	// The real cell: median of 5 loads (base + updates).
 	std::vector<double> load_ms;
 	Cell cell;
@@ -150,6 +239,15 @@ int main(int argc, char **argv)
 	std::printf("hits_per_query %.1f\n", double(found) / kQueries);
 	std::printf("query_us %.1f\n", median(grid_us));
 	std::printf("scan_us %.1f\n", median(all_us));
+	std::printf("frame_view_us %.1f\n", fc.view_us);
+	std::printf("frame_compose_us %.1f\n", fc.compose_us);
+	std::printf("frame_us %.1f\n", fc.view_us + fc.compose_us);
+	std::printf("frame_scan_view_us %.1f\n", fb.view_us);
+	std::printf("frame_scan_us %.1f\n", fb.view_us + fb.compose_us);
+	std::printf("frame_ratio %.1f\n", (fb.view_us + fb.compose_us) / (fc.view_us + fc.compose_us));
+	std::printf("frame_dangers %.1f\n", fc.dangers);
+	std::printf("frame_lines %.1f\n", fc.lines);
+	std::printf("frame_line_points %.1f\n", fc.lines_points);
 	std::printf("load_ms %.1f\n", median(load_ms));
 	std::printf("cell_bytes %llu\n", (unsigned long long)bytes);
 	std::printf("cell_features %llu\n", (unsigned long long)features);

@@ -131,4 +131,9 @@ if [ -x "$build/bin/bench_chart" ]; then
 	printf '%-34s %10s %7.1fx\n' "peer: scan of every item" "$(v scan_us)" "$(echo "$(v scan_us) $(v query_us)" | awk '{ print $1 / $2 }')"
 	printf '%-34s %10s\n' "index build, ms" "$(v build_ms)"
 	echo "load of US5WA22M (base + 4 updates, $(v cell_bytes) bytes, $(v cell_features) features): $(v load_ms) ms (median of 5)"
+	echo "per frame (3 km, the camera's sector; $(v frame_dangers) dangers, $(v frame_lines) lines of $(v frame_line_points) points):"
+	printf '%-34s %10s\n' "query + overlay input, us" "$(v frame_view_us)"
+	printf '%-34s %10s\n' "compose of it, us" "$(v frame_compose_us)"
+	printf '%-34s %10s\n' "frame, us" "$(v frame_us)"
+	printf '%-34s %10s %7.1fx\n' "peer: frame with the scan, us" "$(v frame_scan_us)" "$(v frame_ratio)"
 fi

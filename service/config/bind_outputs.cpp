@@ -59,6 +59,12 @@ void bindOverlays(Binder &b, OverlaysConfig &c)
 	b.key("safety_text_lines", c.safety_text_lines).def(3).range(1, 10)
 		.doc("AIS safety texts shown in the banner at once, the most recently heard first; the rest are "
 		     "counted (\"+2 more\").");
+	b.key("chart_range_m", c.chart_range_m).def(3000).range(0, 20000).unit("m")
+		.doc("The charts' dangers and shore lines within this range inside the camera's field are drawn "
+		     "(0: none; docs/OVERLAY.md).");
+	b.key("danger_clearance_m", c.danger_clearance_m).def(1).range(0, 50).unit("m")
+		.doc("A charted danger shallower than installation.ship.draft_m plus this (or drying, awash, of "
+		     "unknown depth) is drawn in the alert colour and named.");
 }
 
 void bindDisplay(Binder &b, DisplayOutput &c)

@@ -42,6 +42,12 @@ struct Frame {
 // lens distortion bends straight lines) and keep the visible runs.
 void addWorldLine(const Frame &f, const std::vector<Eigen::Vector3d> &pts_e, float width, Rgba colour, DrawList *out);
 
+// A geodetic polyline on the sea at SEA_HEIGHT_M (route_symbols.cpp):
+// sampled every 10 m, cut beyond the horizon, behind the camera and
+// outside the lens's field; DASHED in screen-space dashes.
+void addSeaPolyline(const Frame &f, const std::vector<OverlayGeoPoint> &pts, double sea_height_m, float width,
+		    Rgba colour, bool dashed, DrawList *out);
+
 void drawSeaGrid(const Frame &f, DrawList *out);
 void drawRangeRings(const Frame &f, DrawList *out);
 void drawTrajectory(const Frame &f, const OwnShipState &own, DrawList *out);
@@ -79,6 +85,16 @@ void colourLabelLine(const Frame &f, const std::string &line, Rgba colour, DrawL
 // TOP_PX down, its box in RESERVED.
 std::string safetyBannerText(const std::vector<OverlaySafetyText> &msgs, int max_lines, int max_chars);
 void drawSafetyBanner(const Frame &f, const FrameInput &in, float top_px, DrawList *out, Box *reserved);
+
+// The chart's dangers and lines (chart_features.cpp): whether a danger is
+// in the alert class (dries, awash, covers, depth unknown or shallower
+// than SAFETY_DEPTH_M); the shoreline and structure lines on the sea; the
+// danger symbols (the alert ones' boxes kept clear of labels); their
+// labels, placed after the targets'.
+bool dangerAlert(const OverlayDanger &d, double safety_depth_m);
+void drawChartLines(const Frame &f, const FrameInput &in, DrawList *out);
+void drawChartDangers(const Frame &f, const FrameInput &in, LabelPlacer *labels, DrawList *out);
+void labelChartDangers(const Frame &f, const FrameInput &in, LabelPlacer *labels, DrawList *out);
 
 std::string formatRange(double m);   // "850 m", "1.42 NM"
 std::string formatSpeedKn(double m_s);

@@ -184,6 +184,7 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 		// The route only with a valid pose (and the tracker's status of
 		// this frame): the pipeline updates it from the same pose.
 		const bool route = s_.route && in.route.valid;
+		drawChartLines(f, in, out);
 		if (route)
 			drawRoute(f, in, out);
 		if (s_.highlight)
@@ -229,8 +230,12 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 	}
 
 	labels_.begin((float)cam_.width(), (float)cam_.height(), reserved);
+	if (p.valid)
+		drawChartDangers(f, in, &labels_, out);
 	const bool route_labels = p.valid && s_.route && in.route.valid;
 	if (!p.valid || !s_.highlight) {
+		if (p.valid)
+			labelChartDangers(f, in, &labels_, out);
 		if (route_labels)
 			labelRoute(f, in, &labels_, out);
 		if (stats)
@@ -315,6 +320,7 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 		}
 	}
 
+	labelChartDangers(f, in, &labels_, out);
 	if (route_labels)
 		labelRoute(f, in, &labels_, out);
 

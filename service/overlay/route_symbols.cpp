@@ -82,6 +82,8 @@ void dash(const Polyline &run, DrawList *out)
 		out->lines.push_back(d);
 }
 
+} // namespace
+
 // A geodetic polyline on the sea: sampled every kSampleStep_m, cut where
 // it is beyond the horizon, behind the camera or outside the lens's field.
 void addSeaPolyline(const Frame &f, const std::vector<OverlayGeoPoint> &pts, double sea_height_m, float width,
@@ -122,6 +124,8 @@ void addSeaPolyline(const Frame &f, const std::vector<OverlayGeoPoint> &pts, dou
 	}
 	flush();
 }
+
+namespace {
 
 std::string formatXte(double xte_m)
 {

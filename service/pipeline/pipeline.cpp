@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include <bb/pipeline/pipeline.h>
+#include <bb/pipeline/chart_view.h>
 
 #include <bb/capture/frame_codec.h>
+#include <bb/chart/chart_index.h>
 #include <bb/chart/chart_quality.h>
 #include <bb/core/frames.h>
 #include <bb/core/geodesy.h>
@@ -188,6 +190,7 @@ overlay::OverlaySettings overlaySettingsFromConfig(const Config &c)
 	s.zoom_max = o.zoom_max;
 	s.font_px = (float)o.font_px;
 	s.safety_lines = o.safety_text_lines;
+	s.safety_depth_m = c.installation.ship.draft_m + o.danger_clearance_m;
 	return s;
 }
 
@@ -393,8 +396,20 @@ void Pipeline::routeInput(overlay::FrameInput *in)
 	o.bearing_to_wp_deg = st.bearing_to_wp_deg;
 }
 
+// The index holds references into the set: declared after it, destroyed first.
+struct Pipeline::ChartView {
+	chart::ChartSet set;
+	chart::ChartIndex index;
+	CameraModel cam;
+	std::vector<chart::Hit> hits;
+	ChartView(const chart::ChartSet &s, const CameraModel &c) : set(s), cam(c) {}
+};
+
 void Pipeline::setCharts(const chart::ChartSet &set)
 {
+	chart_view_ = std::make_unique<ChartView>(set, cameraModelFromConfig(cfg_));
+	if (chart_view_->index.build(chart_view_->set) < 0)
+		chart_view_.reset();
 	chart_quality_ = std::make_unique<chart::ChartQuality>();
 	chart_quality_->build(set);
 	chart_ = {};
@@ -426,6 +441,17 @@ void Pipeline::chartInput(overlay::FrameInput *in)
 		chart_lon_deg_ = in->own.lon_deg;
 	}
 	in->chart = chart_;
+}
+
+void Pipeline::chartViewInput(overlay::FrameInput *in)
+{
+	const double range_m = cfg_.overlays.chart_range_m;
+	if (!(range_m > 0))
+		return;
+	ChartView &v = *chart_view_;
+	// An absurd position leaves both lists empty (the query's -EINVAL).
+	chartView(v.set, v.index, {in->own.lat_deg, in->own.lon_deg}, range_m, cameraSector(in->pose, v.cam), false,
+		  &v.hits, &in->dangers, &in->chart_lines);
 }
 
 overlay::FrameInput Pipeline::frameInput(uint64_t t_ns)
@@ -475,6 +501,8 @@ overlay::FrameInput Pipeline::frameInput(uint64_t t_ns)
 		own.vel_east_m_s = v_n.y();
 		if (route_)
 			routeInput(&in);
+		if (chart_view_)
+			chartViewInput(&in);
 	}
 	if (chart_quality_)
 		chartInput(&in);

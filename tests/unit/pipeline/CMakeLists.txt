@@ -28,6 +28,8 @@ set_tests_properties(pipeline_route PROPERTIES TIMEOUT 1200)
 # The chart panel through the pipeline (a hand-made cell on the sample voyage).
 bb_add_gtest(pipeline_charts SOURCES test_pipeline_charts.cpp LIBS bb_pipeline bb_chart bb_sim bb_log bb_config)
 set_tests_properties(pipeline_charts PROPERTIES TIMEOUT 1200)
+# The chart near own ship per frame: a hand-made cell to the draw list.
+bb_add_gtest(pipeline_chart_view SOURCES test_chart_view.cpp LIBS bb_pipeline bb_chart bb_overlay bb_core)
 # AIS safety text from the simulator to the banner.
 bb_add_gtest(pipeline_ais_safety_text SOURCES test_pipeline_safety.cpp LIBS bb_pipeline bb_nav bb_sim bb_log bb_config)
 set_tests_properties(pipeline_ais_safety_text PROPERTIES TIMEOUT 1200)

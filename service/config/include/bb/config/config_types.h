@@ -184,6 +184,8 @@ struct OverlaysConfig {
 	double tcpa_caution_s{};
 	double safety_text_expiry_s{};
 	int safety_text_lines{};
+	double chart_range_m{};
+	double danger_clearance_m{};
 };
 
 struct DisplayOutput {

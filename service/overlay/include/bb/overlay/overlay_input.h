@@ -101,6 +101,29 @@ struct OverlaySafetyText {
 	bool to_own = false;          // addressed to own ship
 };
 
+// A charted danger near own ship (WRECKS, OBSTRN, UWTROC), from the
+// pipeline's per-frame chart query (docs/OVERLAY.md, "Charted dangers and
+// shoreline").
+enum class DangerKind : uint8_t { kWreck, kObstruction, kRock };
+
+struct OverlayDanger {
+	uint32_t id = 0;              // stable across frames (label hysteresis)
+	DangerKind kind = DangerKind::kObstruction;
+	double lat_deg = 0, lon_deg = 0; // its point; a line or area danger's point nearest own ship
+	double depth_m = NAN;         // VALSOU over it; NAN: not charted; < 0: dries
+	int watlev = 0;               // WATLEV: 1 partly submerged, 2 dry, 3 under, 4 covers/uncovers, 5 awash; 0 not charted
+	double range_m = 0;           // from own ship
+};
+
+// A charted line on the sea, cut at the chart query's range.
+enum class ChartLineKind : uint8_t { kShoreline /* COALNE */, kStructure /* SLCONS, PONTON */, kBridge };
+
+struct OverlayChartLine {
+	ChartLineKind kind = ChartLineKind::kShoreline;
+	double height_m = 0;          // above the sea: a bridge's vertical clearance, else 0 (the waterline)
+	std::vector<OverlayGeoPoint> points;
+};
+
 struct OverlaySettings {
 	bool highlight = true, zoom = true, grid = true, range_rings = true, trajectory = true;
 	bool horizon = true, heading_tape = true, state_panel = true, route = true;
@@ -120,6 +143,8 @@ struct OverlaySettings {
 	float font_px = 15;
 	int safety_lines = 3;                // AIS safety texts shown at once, newest first; then "+k more"
 	int safety_chars = 120;              // of one text in the banner; longer ends in "..."
+	double safety_depth_m = 7;           // own ship's draft + clearance: a danger shallower is in the alert class
+	double danger_label_m = 1852;        // alert dangers nearer than this are named
 };
 
 struct FrameInput {
@@ -135,6 +160,10 @@ struct FrameInput {
 	int64_t t_utc_ns = INT64_MIN;
 	OverlayChart chart;                  // the chart in use; not loaded when none is
 	std::vector<OverlaySafetyText> safety; // AIS safety texts in force, most recently heard first
+	// The chart near own ship inside the camera's field (the pipeline's
+	// per-frame query): dangers nearest first, lines cut at the range.
+	std::vector<OverlayDanger> dangers;
+	std::vector<OverlayChartLine> chart_lines;
 };
 
 } // namespace bb::overlay

@@ -120,7 +120,11 @@ public:
 	// caller): their metadata and M_QUAL areas are copied; from the next
 	// frame on, FrameInput::chart names the cell own ship is on and the
 	// zone of confidence there (docs/OVERLAY.md, "Chart panel"). The
-	// charts' aids come through the configuration's charted_aids.
+	// charts' aids come through the configuration's charted_aids. The
+	// pipeline keeps a copy of @set and its index: each frame with a
+	// valid pose gets the dangers and shore lines within
+	// overlays.chart_range_m inside the camera's field (docs/CHART.md,
+	// "Per frame").
 	void setCharts(const chart::ChartSet &set);
 	// The tracker (nullptr without a route): its status of the last frame.
 	const route::RouteTracker *routeTracker() const { return route_.get(); }
@@ -142,6 +146,7 @@ private:
 	void ecdisSentence(const bb_nmea_message &m, uint64_t t_ns);
 	void followRoute(const route::Route &r);
 	void chartInput(overlay::FrameInput *in);
+	void chartViewInput(overlay::FrameInput *in);
 	// The AIS safety texts in force at T_NS into IN (expiring the old).
 	void safetyInput(uint64_t t_ns, overlay::FrameInput *in);
 
@@ -177,6 +182,9 @@ private:
 	std::unique_ptr<chart::ChartQuality> chart_quality_;
 	overlay::OverlayChart chart_;
 	double chart_lat_deg_ = NAN, chart_lon_deg_ = NAN;
+	// The charts' copy, its index and the camera (chart_view.h).
+	struct ChartView;
+	std::unique_ptr<ChartView> chart_view_;
 };
 
 // The composer's settings from the configuration's `overlays` and ship.
