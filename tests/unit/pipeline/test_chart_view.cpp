@@ -6,7 +6,9 @@
 // dotted circle and a label when shallower than the safety depth, grey and
 // unlabelled when deeper; those behind, outside the field of view or
 // beyond range are not passed at all; a coastline across the view is cut
-// at the range circle; nothing of it without a valid pose.
+// at the range circle; nothing of it without a valid pose. The sector
+// turns with the camera, a bridge keeps its VERCLR, an absurd position
+// gives nothing and a camera looking straight down the whole circle.
 #include <bb/core/frames.h>
 #include <bb/core/geodesy.h>
 #include <bb/overlay/composer.h>
@@ -16,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 
 using namespace bb;
@@ -260,4 +263,54 @@ TEST(ChartView, NothingOfTheChartWithoutAValidPoseAndFadedWhenUncertain)
 	v.in.pose.sigma_att_ned_deg = Eigen::Vector3d::Constant(3.0);
 	comp.compose(v.in, &dl);
 	EXPECT_EQ(linesNear(dl, overlay::withAlpha(overlay::palette(0).alert, 0.3f), pinhole(800, 20), 13), 16);
+}
+
+TEST(ChartView, TheSectorFollowsTheCameraAndABridgeKeepsItsClearance)
+{
+	View v;
+	// Turned to starboard 90 deg: the sector looks east, the danger abeam
+	// (index 2) is found and those ahead are not.
+	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(kLat, kLon);
+	const Eigen::Matrix3d R_n_s = (Eigen::Matrix3d() << 0, -1, 0, 1, 0, 0, 0, 0, 1).finished();
+	const Eigen::Matrix3d R_s_c = (Eigen::Matrix3d() << 0, 0, 1, -1, 0, 0, 0, -1, 0).finished();
+	v.in.pose.R_e_s = R_e_n * R_n_s * rotationShipFromBody().transpose();
+	v.in.pose.R_e_c = v.in.pose.R_e_s * R_s_c;
+	const chart::Sector s = pipeline::cameraSector(v.in.pose, kCam);
+	EXPECT_NEAR(s.centre_deg, 90.0, 1e-6);
+	EXPECT_NEAR(s.half_width_deg, std::atan(kCam.cx() / kCam.fx()) * 180 / M_PI + pipeline::kChartSectorMargin_deg, 1e-9);
+	ASSERT_GE(v.chartViewOk(false), 0);
+	ASSERT_EQ(v.in.dangers.size(), 1u);
+	EXPECT_EQ(v.in.dangers[0].id & 0xfffffu, 2u);
+
+	chart::Shape bridge;
+	bridge.id.object_class = "BRIDGE";
+	bridge.geometry.kind = chart::GeometryKind::kLine;
+	bridge.geometry.parts.push_back({{at(1000, -100), at(1000, 100)}, false});
+	bridge.height_m = 41.5;
+	bridge.height_source = chart::HeightSource::kVerclr;
+	v.set.cells[0].shapes = {bridge};
+	ASSERT_EQ(v.index.build(v.set), 0);
+	v.in.pose = northPose();
+	ASSERT_GE(v.chartViewOk(false), 0);
+	ASSERT_EQ(v.in.chart_lines.size(), 1u);
+	EXPECT_EQ(v.in.chart_lines[0].kind, overlay::ChartLineKind::kBridge);
+	EXPECT_DOUBLE_EQ(v.in.chart_lines[0].height_m, 41.5);
+	EXPECT_EQ(v.in.chart_lines[0].points.size(), 2u);
+}
+
+TEST(ChartView, AnAbsurdPositionGivesNothing)
+{
+	View v;
+	for (const chart::LatLon &from : {chart::LatLon{NAN, kLon}, chart::LatLon{95.0, kLon}, chart::LatLon{kLat, INFINITY}}) {
+		EXPECT_EQ(pipeline::chartView(v.set, v.index, from, kRange_m, {0, 60}, false, &v.hits, &v.in.dangers,
+					      &v.in.chart_lines),
+			  -EINVAL);
+		EXPECT_TRUE(v.in.dangers.empty());
+		EXPECT_TRUE(v.in.chart_lines.empty());
+	}
+	// A camera looking straight down: the whole circle.
+	pose::PoseEstimate down = northPose();
+	const Eigen::Matrix3d R_n_c = (Eigen::Matrix3d() << 0, -1, 0, 1, 0, 0, 0, 0, 1).finished(); // z down
+	down.R_e_c = rotationEcefFromNed(kLat, kLon) * R_n_c;
+	EXPECT_EQ(pipeline::cameraSector(down, kCam).half_width_deg, 180.0);
 }
