@@ -232,6 +232,21 @@ int main(int argc, char **argv)
 	for (const auto &[layer, n] : cell.feature_counts)
 		features += n;
 
+	// The per-frame path on the real cell: frames at its aids (in the
+	// water near the shore: the densest view of dangers and shoreline).
+	ChartSet real;
+	real.cells.push_back(cell);
+	ChartIndex real_idx;
+	if (real_idx.build(real) < 0)
+		return 1;
+	std::vector<std::pair<LatLon, double>> real_frames;
+	for (size_t i = 0; i < real.cells[0].aids.size() && real_frames.size() < 500; i++)
+		real_frames.push_back({real.cells[0].aids[i].position, dir(rng)});
+	if (real_frames.empty())
+		real_frames.push_back({{47.28, -122.44}, 0.0});
+	const FrameCost rc = frameCost(real, real_idx, real_frames, false);
+	const FrameCost rb = frameCost(real, real_idx, real_frames, true);
+
 	std::printf("features %d\n", kFeatures);
 	std::printf("items %zu\n", idx.itemCount());
 	std::printf("grid_cells %zu\n", idx.gridCells());
@@ -248,6 +263,11 @@ int main(int argc, char **argv)
 	std::printf("frame_dangers %.1f\n", fc.dangers);
 	std::printf("frame_lines %.1f\n", fc.lines);
 	std::printf("frame_line_points %.1f\n", fc.lines_points);
+	std::printf("cell_frame_view_us %.1f\n", rc.view_us);
+	std::printf("cell_frame_us %.1f\n", rc.view_us + rc.compose_us);
+	std::printf("cell_frame_scan_us %.1f\n", rb.view_us + rb.compose_us);
+	std::printf("cell_frame_dangers %.1f\n", rc.dangers);
+	std::printf("cell_frame_line_points %.1f\n", rc.lines_points);
 	std::printf("load_ms %.1f\n", median(load_ms));
 	std::printf("cell_bytes %llu\n", (unsigned long long)bytes);
 	std::printf("cell_features %llu\n", (unsigned long long)features);

@@ -136,4 +136,7 @@ if [ -x "$build/bin/bench_chart" ]; then
 	printf '%-34s %10s\n' "compose of it, us" "$(v frame_compose_us)"
 	printf '%-34s %10s\n' "frame, us" "$(v frame_us)"
 	printf '%-34s %10s %7.1fx\n' "peer: frame with the scan, us" "$(v frame_scan_us)" "$(v frame_ratio)"
+	echo "per frame on US5WA22M at its aids ($(v cell_frame_dangers) dangers, $(v cell_frame_line_points) line points):"
+	printf '%-34s %10s\n' "frame, us" "$(v cell_frame_us)"
+	printf '%-34s %10s\n' "peer: frame with the scan, us" "$(v cell_frame_scan_us)"
 fi

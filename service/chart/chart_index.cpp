@@ -46,6 +46,21 @@ bool raySegment(Vec d, Vec p, Vec q, double &t)
 	return t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0;
 }
 
+// A feature's segments are consecutive items (and consecutive in a grid
+// cell): a hit of the same feature as the last one replaces it when
+// nearer instead of being added, so that a coastline's hundred segments
+// in range leave one hit to sort, not a hundred (the sort after is the
+// same, and dominated the query on a real harbour cell).
+void keepNearest(const Hit &h, std::vector<Hit> &hits)
+{
+	if (!hits.empty() && hits.back().ref == h.ref) {
+		if (h.range_m < hits.back().range_m)
+			hits.back() = h;
+		return;
+	}
+	hits.push_back(h);
+}
+
 } // namespace
 
 struct ChartIndex::Frame {
@@ -287,7 +302,7 @@ int ChartIndex::query(const LatLon &from, double range_m, const Sector &sector, 
 					Hit h;
 					if (test(it, f, h)) {
 						h.ref = it.ref;
-						hits.push_back(h);
+						keepNearest(h, hits);
 					}
 				}
 	});
@@ -300,7 +315,7 @@ int ChartIndex::queryAll(const LatLon &from, double range_m, const Sector &secto
 			Hit h;
 			if (test(it, f, h)) {
 				h.ref = it.ref;
-				hits.push_back(h);
+				keepNearest(h, hits);
 			}
 		}
 	});

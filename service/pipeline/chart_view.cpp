@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The per-frame chart query of chart_view.h and the cut of the lines to the
-// range circle, in the index's local east/north plane about own ship.
+// range circle and the sector, in the index's local east/north plane about
+// own ship.
 #include <bb/pipeline/chart_view.h>
 
 #include <bb/core/frames.h>
@@ -73,7 +74,28 @@ bool lineClass(const std::string &c, overlay::ChartLineKind *kind)
 	return true;
 }
 
-void addLines(const chart::Shape &s, overlay::ChartLineKind kind, const Plane &pl, double range_m,
+// The sector as two half-planes through own ship (east, north unit
+// vectors of its edges): a segment with both ends outside one of them
+// misses the sector (for a sector up to 180 deg wide, which is convex).
+struct Wedge {
+	bool full = true;
+	Eigen::Vector2d lo, hi;
+	explicit Wedge(const chart::Sector &s)
+	{
+		full = !(s.half_width_deg < 90.0);
+		const double a = (s.centre_deg - s.half_width_deg) * kDegToRad, b = (s.centre_deg + s.half_width_deg) * kDegToRad;
+		lo = {std::sin(a), std::cos(a)};
+		hi = {std::sin(b), std::cos(b)};
+	}
+	static double cross(const Eigen::Vector2d &d, const Eigen::Vector2d &v) { return d.x() * v.y() - d.y() * v.x(); }
+	// 1 m of tolerance: a segment along an edge stays.
+	bool misses(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const
+	{
+		return !full && ((cross(lo, a) > 1.0 && cross(lo, b) > 1.0) || (cross(hi, a) < -1.0 && cross(hi, b) < -1.0));
+	}
+};
+
+void addLines(const chart::Shape &s, overlay::ChartLineKind kind, const Plane &pl, double range_m, const Wedge &wedge,
 	      std::vector<overlay::OverlayChartLine> *lines)
 {
 	overlay::OverlayChartLine run;
@@ -94,7 +116,7 @@ void addLines(const chart::Shape &s, overlay::ChartLineKind kind, const Plane &p
 		for (size_t i = 0; i + 1 < part.points.size(); i++) {
 			const Eigen::Vector2d b = pl.en(part.points[i + 1]);
 			double t0, t1;
-			if (!clipToCircle(a, b, range_m, &t0, &t1)) {
+			if (wedge.misses(a, b) || !clipToCircle(a, b, range_m, &t0, &t1)) {
 				flush();
 			} else {
 				if (t0 > 0.0)
@@ -135,6 +157,7 @@ int chartView(const chart::ChartSet &set, const chart::ChartIndex &index, const 
 	if (n < 0)
 		return n;
 	const Plane pl(from);
+	const Wedge wedge(sector);
 	for (const chart::Hit &h : *hits) {
 		if (h.ref.cell >= set.cells.size())
 			continue;
@@ -165,7 +188,7 @@ int chartView(const chart::ChartSet &set, const chart::ChartIndex &index, const 
 			const chart::Shape &s = cell.shapes[h.ref.index];
 			overlay::ChartLineKind kind;
 			if (s.geometry.kind != chart::GeometryKind::kPoint && lineClass(s.id.object_class, &kind))
-				addLines(s, kind, pl, range_m, lines);
+				addLines(s, kind, pl, range_m, wedge, lines);
 		}
 	}
 	std::stable_sort(dangers->begin(), dangers->end(),

@@ -27,6 +27,12 @@ constexpr double kSarDefaultAltitude_m = 150.0;
 // far: M_QUAL areas are hundreds of metres across, a lookup tests every
 // area's box (46 in US5WA22M) and the rings of a few.
 constexpr double kChartLookup_m = 20.0;
+// The chart near own ship (chartViewInput) is asked again when she has
+// moved this far or the camera turned this much since the last query: at
+// 10 kn once every 5 s, so that the query (0.3-0.6 ms on a dense harbour
+// cell) is not paid every frame.
+constexpr double kChartViewMove_m = 25.0;
+constexpr double kChartViewTurn_deg = 3.0;
 
 overlay::TargetRole roleOf(const nav::Target &t)
 {
@@ -402,6 +408,14 @@ struct Pipeline::ChartView {
 	chart::ChartIndex index;
 	CameraModel cam;
 	std::vector<chart::Hit> hits;
+	// The last query's answer, kept while own ship is within
+	// kChartViewMove_m of where it was asked and the camera within
+	// kChartViewTurn_deg of its bearing then (the query reaches that much
+	// further and wider).
+	bool asked = false;
+	double lat_deg = 0, lon_deg = 0, centre_deg = 0;
+	std::vector<overlay::OverlayDanger> dangers;
+	std::vector<overlay::OverlayChartLine> lines;
 	ChartView(const chart::ChartSet &s, const CameraModel &c) : set(s), cam(c) {}
 };
 
@@ -449,9 +463,22 @@ void Pipeline::chartViewInput(overlay::FrameInput *in)
 	if (!(range_m > 0))
 		return;
 	ChartView &v = *chart_view_;
-	// An absurd position leaves both lists empty (the query's -EINVAL).
-	chartView(v.set, v.index, {in->own.lat_deg, in->own.lon_deg}, range_m, cameraSector(in->pose, v.cam), false,
-		  &v.hits, &in->dangers, &in->chart_lines);
+	const chart::Sector sector = cameraSector(in->pose, v.cam);
+	const double moved_m = std::hypot((in->own.lat_deg - v.lat_deg) * 111320.0,
+					  (in->own.lon_deg - v.lon_deg) * 111320.0 * std::cos(deg2rad(in->own.lat_deg)));
+	const double turned_deg = std::fabs(rad2deg(wrapPi(deg2rad(sector.centre_deg - v.centre_deg))));
+	if (!v.asked || !(moved_m < kChartViewMove_m) || !(turned_deg < kChartViewTurn_deg)) {
+		// An absurd position leaves both lists empty (the query's -EINVAL).
+		const chart::Sector wider{sector.centre_deg, sector.half_width_deg + kChartViewTurn_deg};
+		chartView(v.set, v.index, {in->own.lat_deg, in->own.lon_deg}, range_m + kChartViewMove_m, wider, false,
+			  &v.hits, &v.dangers, &v.lines);
+		v.asked = true;
+		v.lat_deg = in->own.lat_deg;
+		v.lon_deg = in->own.lon_deg;
+		v.centre_deg = sector.centre_deg;
+	}
+	in->dangers = v.dangers;
+	in->chart_lines = v.lines;
 }
 
 overlay::FrameInput Pipeline::frameInput(uint64_t t_ns)

@@ -35,7 +35,9 @@ chart::Sector cameraSector(const pose::PoseEstimate &pose, const CameraModel &ca
 
 /**
  * chartView() - the dangers and lines of @set within @range_m of @from
- * inside @sector, nearest dangers first, lines cut to the range circle.
+ * inside @sector, nearest dangers first, lines cut to the range circle
+ * (and without their segments wholly outside a sector narrower than
+ * 180 deg: the coast behind the camera is not sampled).
  * @set:         the charts @index was built from
  * @brute_force: ask ChartIndex::queryAll instead of the grid (the peer of
  *               bench/bench_chart.cpp; the same answer)
