@@ -34,6 +34,10 @@ namespace {
 constexpr size_t kMaxDangers = 40;
 constexpr int kMaxDangerLabels = 4;
 constexpr float kAlertRadius_px = 11, kSubduedRadius_px = 5;
+// Chart lines are sampled every 20 m (the route every 10 m): a thin grey
+// line needs less of the lens's bending than the route steered by, and
+// the coastline in view is ten times longer; this halves their cost.
+constexpr double kLineStep_m = 20.0;
 
 bool dangerPixel(const Frame &f, const FrameInput &in, const OverlayDanger &d, Eigen::Vector2d *uv)
 {
@@ -147,7 +151,7 @@ void drawChartLines(const Frame &f, const FrameInput &in, DrawList *out)
 	for (const OverlayChartLine &l : in.chart_lines) {
 		const float width = l.kind == ChartLineKind::kShoreline ? 1.5f : 2.0f;
 		addSeaPolyline(f, l.points, in.sea_height_m + l.height_m, width,
-			       l.kind == ChartLineKind::kShoreline ? shore : structure, false, out);
+			       l.kind == ChartLineKind::kShoreline ? shore : structure, false, out, kLineStep_m);
 	}
 }
 

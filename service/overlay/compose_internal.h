@@ -43,10 +43,10 @@ struct Frame {
 void addWorldLine(const Frame &f, const std::vector<Eigen::Vector3d> &pts_e, float width, Rgba colour, DrawList *out);
 
 // A geodetic polyline on the sea at SEA_HEIGHT_M (route_symbols.cpp):
-// sampled every 10 m, cut beyond the horizon, behind the camera and
+// sampled every STEP_M, cut beyond the horizon, behind the camera and
 // outside the lens's field; DASHED in screen-space dashes.
 void addSeaPolyline(const Frame &f, const std::vector<OverlayGeoPoint> &pts, double sea_height_m, float width,
-		    Rgba colour, bool dashed, DrawList *out);
+		    Rgba colour, bool dashed, DrawList *out, double step_m = 10.0);
 
 void drawSeaGrid(const Frame &f, DrawList *out);
 void drawRangeRings(const Frame &f, DrawList *out);

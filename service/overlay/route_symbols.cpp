@@ -84,10 +84,11 @@ void dash(const Polyline &run, DrawList *out)
 
 } // namespace
 
-// A geodetic polyline on the sea: sampled every kSampleStep_m, cut where
+// A geodetic polyline on the sea: sampled every STEP_M (kSampleStep_m for
+// the route), cut where
 // it is beyond the horizon, behind the camera or outside the lens's field.
 void addSeaPolyline(const Frame &f, const std::vector<OverlayGeoPoint> &pts, double sea_height_m, float width,
-		    Rgba colour, bool dashed, DrawList *out)
+		    Rgba colour, bool dashed, DrawList *out, double step_m)
 {
 	Polyline run;
 	run.width_px = width;
@@ -101,9 +102,12 @@ void addSeaPolyline(const Frame &f, const std::vector<OverlayGeoPoint> &pts, dou
 		}
 		run.points.clear();
 	};
+	// Each vertex's ECEF point once: a segment's end is the next one's start
+	// (the conversion costs as much as a few samples' projection).
+	Eigen::Vector3d b = pts.empty() ? Eigen::Vector3d::Zero() : seaPoint(pts[0].lat_deg, pts[0].lon_deg, sea_height_m);
 	for (size_t i = 0; i + 1 < pts.size(); i++) {
-		const Eigen::Vector3d a = seaPoint(pts[i].lat_deg, pts[i].lon_deg, sea_height_m);
-		const Eigen::Vector3d b = seaPoint(pts[i + 1].lat_deg, pts[i + 1].lon_deg, sea_height_m);
+		const Eigen::Vector3d a = b;
+		b = seaPoint(pts[i + 1].lat_deg, pts[i + 1].lon_deg, sea_height_m);
 		// No point of the segment comes nearer than |a - camera| - |b - a|:
 		// an ocean route's far legs cost a distance each, not a sampling.
 		if ((a - f.p_e_ec).norm() - (b - a).norm() > f.horizon_m) {
@@ -112,7 +116,7 @@ void addSeaPolyline(const Frame &f, const std::vector<OverlayGeoPoint> &pts, dou
 		}
 		// A leg's polyline is sampled every 1 km (RouteGeometry): the chord
 		// between samples sags 2 cm below the sea, nothing at these scales.
-		const int n = std::max(1, std::min(2000, (int)std::ceil((b - a).norm() / kSampleStep_m)));
+		const int n = std::max(1, std::min(2000, (int)std::ceil((b - a).norm() / step_m)));
 		for (int k = (i == 0 ? 0 : 1); k <= n; k++) {
 			const Eigen::Vector3d p = a + (b - a) * ((double)k / n);
 			Eigen::Vector2d uv;
