@@ -3,7 +3,7 @@
 // synthetic features against the brute-force scan of the same items (the
 // peer, in the same run), the pipeline's per-frame chart path (query, the
 // overlay's input, the composer drawing it) with the grid and with the
-// scan, and the load time of a real S-57 cell.
+// scan on that set and on the real cell, and the load time of the cell.
 // Prints "key value" lines for tools/bench.sh.
 #include <bb/chart/chart_index.h>
 #include <bb/chart/chart_loader.h>
