@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include <bb/pipeline/pipeline.h>
+#include <bb/pipeline/chart_view.h>
 
 #include <bb/capture/frame_codec.h>
+#include <bb/chart/chart_index.h>
 #include <bb/chart/chart_quality.h>
 #include <bb/core/frames.h>
 #include <bb/core/geodesy.h>
@@ -25,6 +27,12 @@ constexpr double kSarDefaultAltitude_m = 150.0;
 // far: M_QUAL areas are hundreds of metres across, a lookup tests every
 // area's box (46 in US5WA22M) and the rings of a few.
 constexpr double kChartLookup_m = 20.0;
+// The chart near own ship (chartViewInput) is asked again when she has
+// moved this far or the camera turned this much since the last query: at
+// 10 kn once every 5 s, so that the query (0.3-0.6 ms on a dense harbour
+// cell) is not paid every frame.
+constexpr double kChartViewMove_m = 25.0;
+constexpr double kChartViewTurn_deg = 3.0;
 
 overlay::TargetRole roleOf(const nav::Target &t)
 {
@@ -188,6 +196,7 @@ overlay::OverlaySettings overlaySettingsFromConfig(const Config &c)
 	s.zoom_max = o.zoom_max;
 	s.font_px = (float)o.font_px;
 	s.safety_lines = o.safety_text_lines;
+	s.safety_depth_m = c.installation.ship.draft_m + o.danger_clearance_m;
 	return s;
 }
 
@@ -393,8 +402,28 @@ void Pipeline::routeInput(overlay::FrameInput *in)
 	o.bearing_to_wp_deg = st.bearing_to_wp_deg;
 }
 
+// The index holds references into the set: declared after it, destroyed first.
+struct Pipeline::ChartView {
+	chart::ChartSet set;
+	chart::ChartIndex index;
+	CameraModel cam;
+	std::vector<chart::Hit> hits;
+	// The last query's answer, kept while own ship is within
+	// kChartViewMove_m of where it was asked and the camera within
+	// kChartViewTurn_deg of its bearing then (the query reaches that much
+	// further and wider).
+	bool asked = false;
+	double lat_deg = 0, lon_deg = 0, centre_deg = 0;
+	std::vector<overlay::OverlayDanger> dangers;
+	std::vector<overlay::OverlayChartLine> lines;
+	ChartView(const chart::ChartSet &s, const CameraModel &c) : set(s), cam(c) {}
+};
+
 void Pipeline::setCharts(const chart::ChartSet &set)
 {
+	chart_view_ = std::make_unique<ChartView>(set, cameraModelFromConfig(cfg_));
+	if (chart_view_->index.build(chart_view_->set) < 0)
+		chart_view_.reset();
 	chart_quality_ = std::make_unique<chart::ChartQuality>();
 	chart_quality_->build(set);
 	chart_ = {};
@@ -426,6 +455,30 @@ void Pipeline::chartInput(overlay::FrameInput *in)
 		chart_lon_deg_ = in->own.lon_deg;
 	}
 	in->chart = chart_;
+}
+
+void Pipeline::chartViewInput(overlay::FrameInput *in)
+{
+	const double range_m = cfg_.overlays.chart_range_m;
+	if (!(range_m > 0))
+		return;
+	ChartView &v = *chart_view_;
+	const chart::Sector sector = cameraSector(in->pose, v.cam);
+	const double moved_m = std::hypot((in->own.lat_deg - v.lat_deg) * 111320.0,
+					  (in->own.lon_deg - v.lon_deg) * 111320.0 * std::cos(deg2rad(in->own.lat_deg)));
+	const double turned_deg = std::fabs(rad2deg(wrapPi(deg2rad(sector.centre_deg - v.centre_deg))));
+	if (!v.asked || !(moved_m < kChartViewMove_m) || !(turned_deg < kChartViewTurn_deg)) {
+		// An absurd position leaves both lists empty (the query's -EINVAL).
+		const chart::Sector wider{sector.centre_deg, sector.half_width_deg + kChartViewTurn_deg};
+		chartView(v.set, v.index, {in->own.lat_deg, in->own.lon_deg}, range_m + kChartViewMove_m, wider, false,
+			  &v.hits, &v.dangers, &v.lines);
+		v.asked = true;
+		v.lat_deg = in->own.lat_deg;
+		v.lon_deg = in->own.lon_deg;
+		v.centre_deg = sector.centre_deg;
+	}
+	in->dangers = v.dangers;
+	in->chart_lines = v.lines;
 }
 
 overlay::FrameInput Pipeline::frameInput(uint64_t t_ns)
@@ -475,6 +528,8 @@ overlay::FrameInput Pipeline::frameInput(uint64_t t_ns)
 		own.vel_east_m_s = v_n.y();
 		if (route_)
 			routeInput(&in);
+		if (chart_view_)
+			chartViewInput(&in);
 	}
 	if (chart_quality_)
 		chartInput(&in);
