@@ -45,26 +45,36 @@ if [ -x "$build/bin/bench_nmea" ]; then
 	ours=$(awk '$1 == "ais" { print $2 }' "$out/nmea.txt"); theirs=$(peer "-u -j" "$out/mixed.ais" "$n_ais")
 	printf '%-12s %16s %16s %7.1fx %22s\n' "AIS msgs" "$ours" "$theirs" "$(echo "$ours $theirs" | awk '{ print $1 / $2 }')" "$(awk '$1 == "ais" { print $4 }' "$out/nmea.txt") in $n_ais"
 	# The whole programs, as a user runs them on a log: start-up, reading,
-	# framing, decoding, JSON formatting and writing (to /dev/null); best
-	# of 3 wall-clock runs each, ours and the peer alternating.
-	wall() { # best wall-clock seconds of 3 runs of "$@" (stdin from $IN)
-		best=""
-		for _ in 1 2 3; do
-			t0=$(date +%s%N); "$@" < "$IN" > /dev/null 2>&1; t1=$(date +%s%N)
-			best=$(echo "$t0 $t1 $best" | awk '{ t = ($2 - $1) / 1e9; if ($3 == "" || t < $3) print t; else print $3 }')
+	# framing, decoding, JSON formatting and writing (to /dev/null). Ours
+	# and the peer run in pairs, one right after the other, 5 pairs: this
+	# VM's speed drifts by up to 2x over minutes (gpsdecode on the same
+	# file: 1.3 s, then 2.1 s), so a ratio is only fair between runs made
+	# seconds apart. Printed: the best time of each and the median of the
+	# 5 pair ratios (the figure to quote), with the lowest pair ratio.
+	secs() { # wall-clock seconds of one run of "$@" (stdin from $IN)
+		t0=$(date +%s%N); "$@" < "$IN" > /dev/null 2>&1; t1=$(date +%s%N)
+		echo "$t0 $t1" | awk '{ print ($2 - $1) / 1e9 }'
+	}
+	pairs() { # LABEL, then "ours command" and "peer command" as two strings
+		label=$1; rows=""
+		for _ in 1 2 3 4 5; do
+			a=$(secs $2); b=$(secs $3)
+			rows="$rows$a $b
+"
 		done
-		echo "$best"
+		printf '%s' "$rows" | awk -v label="$label" '
+			{ o[NR] = $1; p[NR] = $2; r[NR] = $2 / $1
+			  if (NR == 1 || $1 < bo) bo = $1; if (NR == 1 || $2 < bp) bp = $2 }
+			END { n = NR; for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (r[j] < r[i]) { t = r[i]; r[i] = r[j]; r[j] = t }
+			      printf "%-34s %12.3f %12.3f %7.1fx %7.1fx\n", label, bo, bp, r[int((n + 1) / 2)], r[1] }'
 	}
 	echo
-	echo "Whole programs on the same files, best of 3 wall-clock runs (JSON to /dev/null)"
-	printf '%-34s %12s %12s %8s\n' "" "bridgebox s" "gpsdecode s" "ratio"
-	IN="$out/mixed.nmea"; ours=$(wall "$build/bin/bridgebox" nmea-decode -); theirs=$(wall gpsdecode -j)
-	printf '%-34s %12s %12s %7.1fx\n' "nmea-decode, mixed real logs" "$ours" "$theirs" "$(echo "$ours $theirs" | awk '{ print $2 / $1 }')"
+	echo "Whole programs on the same files, 5 pairs of wall-clock runs (JSON to /dev/null)"
+	printf '%-34s %12s %12s %8s %8s\n' "" "bridgebox s" "gpsdecode s" "median" "lowest"
+	IN="$out/mixed.nmea"; pairs "nmea-decode, mixed real logs" "$build/bin/bridgebox nmea-decode -" "gpsdecode -j"
 	python3 "$top/tools/make_gga_rmc.py" 200000 > "$out/gga_rmc.nmea"
-	IN="$out/gga_rmc.nmea"; ours=$(wall "$build/bin/bridgebox" nmea-decode -); theirs=$(wall gpsdecode -j)
-	printf '%-34s %12s %12s %7.1fx\n' "nmea-decode, 400000 GGA+RMC" "$ours" "$theirs" "$(echo "$ours $theirs" | awk '{ print $2 / $1 }')"
-	IN="$out/mixed.ais"; ours=$(wall "$build/bin/bridgebox" ais-decode -); theirs=$(wall gpsdecode -u -j)
-	printf '%-34s %12s %12s %7.1fx\n' "ais-decode, $n_ais AIS messages" "$ours" "$theirs" "$(echo "$ours $theirs" | awk '{ print $2 / $1 }')"
+	IN="$out/gga_rmc.nmea"; pairs "nmea-decode, 400000 GGA+RMC" "$build/bin/bridgebox nmea-decode -" "gpsdecode -j"
+	IN="$out/mixed.ais"; pairs "ais-decode, $n_ais AIS messages" "$build/bin/bridgebox ais-decode -" "gpsdecode -u -j"
 fi
 
 if [ -x "$build/bin/bench_fusion" ]; then
