@@ -183,31 +183,8 @@ void labelChartDangers(const Frame &f, const FrameInput &in, LabelPlacer *labels
 			break;
 		if (d.range_m > f.s->danger_label_m || !sh.alert)
 			continue;
-		const std::string text = dangerText(d);
-		const float pad = 3, size = f.s->font_px * 0.85f, r = kAlertRadius_px;
-		const Box around{(float)uv.x() - r, (float)uv.y() - r, (float)uv.x() + r, (float)uv.y() + r};
-		const Vec2 sz = (*f.measure)(text, size, false);
-		Vec2 tl;
-		bool leader = false;
-		if (!labels->place(d.id, around, sz.x + 2 * pad, sz.y + 2 * pad, &tl, &leader))
+		if (!placeWorldLabel(f, labels, d.id, uv, kAlertRadius_px, dangerText(d), f.s->font_px * 0.85f, c, out))
 			continue;
-		Text t;
-		t.utf8 = text;
-		t.pos = {tl.x + pad, tl.y + pad};
-		t.size_px = size;
-		t.colour = c;
-		t.background = withAlpha(f.pal.text_bg, f.pal.world_alpha);
-		t.padding_px = pad;
-		out->texts.push_back(t);
-		if (leader) {
-			Polyline l;
-			l.width_px = 1.2f;
-			l.colour = withAlpha(c, 0.8f);
-			l.points = {{(float)uv.x(), (float)uv.y()},
-				    {std::clamp((float)uv.x(), tl.x, tl.x + sz.x + 2 * pad),
-				     std::clamp((float)uv.y(), tl.y, tl.y + sz.y + 2 * pad)}};
-			out->lines.push_back(l);
-		}
 		n++;
 	}
 }

@@ -61,6 +61,11 @@ void drawRoutePanel(const Frame &f, const FrameInput &in, DrawList *out, Box *re
 void drawHeadingTape(const Frame &f, const OwnShipState &own, DrawList *out, Box *reserved);
 void drawStatePanel(const Frame &f, const FrameInput &in, DrawList *out, Box *reserved);
 
+// A world label beside UV (a symbol of radius R_PX) where the placer finds
+// room, with a leader when set off (route_symbols.cpp). False: no room.
+bool placeWorldLabel(const Frame &f, LabelPlacer *labels, uint32_t id, const Eigen::Vector2d &uv, float r_px,
+		     const std::string &text, float size, Rgba c, DrawList *out);
+
 // Charted lights (light_symbols.cpp): a light's flare colour (S-52) from
 // its colour letters; the flare just above a lit target's box, on or off at
 // t_s (lightPhaseTime_s()), returning the box it takes; a sectored light's

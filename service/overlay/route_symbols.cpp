@@ -181,6 +181,39 @@ void drawRoute(const Frame &f, const FrameInput &in, DrawList *out)
 	}
 }
 
+// A label beside the point UV (a symbol of radius R_PX there), where the
+// placer finds room, with a leader line when it is set off: the route's
+// waypoints and the chart's dangers label themselves this way.
+bool placeWorldLabel(const Frame &f, LabelPlacer *labels, uint32_t id, const Eigen::Vector2d &uv, float r_px,
+		     const std::string &text, float size, Rgba c, DrawList *out)
+{
+	const Box around{(float)uv.x() - r_px, (float)uv.y() - r_px, (float)uv.x() + r_px, (float)uv.y() + r_px};
+	const float pad = 3;
+	const Vec2 sz = (*f.measure)(text, size, false);
+	Vec2 tl;
+	bool leader = false;
+	if (!labels->place(id, around, sz.x + 2 * pad, sz.y + 2 * pad, &tl, &leader))
+		return false;
+	Text t;
+	t.utf8 = text;
+	t.pos = {tl.x + pad, tl.y + pad};
+	t.size_px = size;
+	t.colour = c;
+	t.background = withAlpha(f.pal.text_bg, f.pal.world_alpha);
+	t.padding_px = pad;
+	out->texts.push_back(t);
+	if (leader) {
+		Polyline l;
+		l.width_px = 1.2f;
+		l.colour = withAlpha(c, 0.8f);
+		l.points = {{(float)uv.x(), (float)uv.y()},
+			    {std::clamp((float)uv.x(), tl.x, tl.x + sz.x + 2 * pad),
+			     std::clamp((float)uv.y(), tl.y, tl.y + sz.y + 2 * pad)}};
+		out->lines.push_back(l);
+	}
+	return true;
+}
+
 void labelRoute(const Frame &f, const FrameInput &in, LabelPlacer *labels, DrawList *out)
 {
 	// After the targets' labels: a mark's name matters more than a
@@ -188,30 +221,7 @@ void labelRoute(const Frame &f, const FrameInput &in, LabelPlacer *labels, DrawL
 	const OverlayRoute &r = in.route;
 	const Rgba c = withAlpha(f.pal.route, f.pal.world_alpha);
 	auto label = [&](uint32_t id, const Eigen::Vector2d &uv, float r_px, const std::string &text, float size) {
-		const Box around{(float)uv.x() - r_px, (float)uv.y() - r_px, (float)uv.x() + r_px, (float)uv.y() + r_px};
-		const float pad = 3;
-		const Vec2 sz = (*f.measure)(text, size, false);
-		Vec2 tl;
-		bool leader = false;
-		if (!labels->place(id, around, sz.x + 2 * pad, sz.y + 2 * pad, &tl, &leader))
-			return;
-		Text t;
-		t.utf8 = text;
-		t.pos = {tl.x + pad, tl.y + pad};
-		t.size_px = size;
-		t.colour = c;
-		t.background = withAlpha(f.pal.text_bg, f.pal.world_alpha);
-		t.padding_px = pad;
-		out->texts.push_back(t);
-		if (leader) {
-			Polyline l;
-			l.width_px = 1.2f;
-			l.colour = withAlpha(c, 0.8f);
-			l.points = {{(float)uv.x(), (float)uv.y()},
-				    {std::clamp((float)uv.x(), tl.x, tl.x + sz.x + 2 * pad),
-				     std::clamp((float)uv.y(), tl.y, tl.y + sz.y + 2 * pad)}};
-			out->lines.push_back(l);
-		}
+		placeWorldLabel(f, labels, id, uv, r_px, text, size, c, out);
 	};
 	for (size_t i = 0; i < r.next_wps.size(); i++) {
 		Eigen::Vector2d uv;

@@ -15,7 +15,9 @@ log="$dir/run.log"
 # wait_for PATTERN COUNT: until the log has COUNT lines matching PATTERN
 wait_for() {
 	i=0
-	while [ "$(grep -c -- "$1" "$log" 2>/dev/null || true)" -lt "$2" ]; do
+	# grep -c prints nothing when the log is not there yet: count that as 0
+	# (an empty string made '[' fail, which ended the wait at once).
+	while n=$(grep -c -- "$1" "$log" 2>/dev/null); [ "${n:-0}" -lt "$2" ]; do
 		kill -0 $pid 2>/dev/null || { echo "FAIL: run exited while waiting for '$1'"; cat "$log"; exit 1; }
 		i=$((i + 1))
 		[ $i -le 600 ] || { echo "FAIL: no '$1' in the log after 60 s"; cat "$log"; exit 1; }
@@ -24,6 +26,7 @@ wait_for() {
 }
 
 printf 'version: 1\n' > "$cfg"
+: > "$log" # there before run opens it: the waits below read it at once
 $bb run --config "$cfg" --display none > "$dir/run.out" 2> "$log" &
 pid=$!
 # A failed check must not leave run behind (it draws at the frame rate).

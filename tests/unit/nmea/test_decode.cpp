@@ -910,62 +910,49 @@ TEST(NmeaJson, FixedFormat)
 	EXPECT_STREQ(buf, "{\"address\":\"GPGGA\",\"reject\":\"truncated\",\"text\":\"$GPGGA,030130\"}");
 }
 
+// The JSON of BODY (without '$' and checksum) as a sentence of ADDRESS.
+static std::string jsonOf(const std::string &body, const char *address)
+{
+	uint8_t cs = 0;
+	for (char ch : body)
+		cs ^= (uint8_t)ch;
+	char tail[8];
+	std::snprintf(tail, sizeof tail, "*%02X", cs);
+	const std::string text = "$" + body + tail;
+	bb_nmea_sentence s{};
+	bb_nmea_message m;
+	s.text = text.c_str();
+	s.len = text.size();
+	s.start = '$';
+	s.has_checksum = true;
+	std::strcpy(s.address, address);
+	char buf[BB_NMEA_JSON_MAX];
+	EXPECT_EQ(bb_nmea_decode(&s, &m), 0) << text;
+	EXPECT_GT(bb_nmea_format_json(&s, &m, buf, sizeof(buf)), 0);
+	return buf;
+}
+
 TEST(NmeaJson, DigitCountsAtEveryPowerOfTen)
 {
-	// The integer formatter counts digits from the bit length: check it
-	// where the count changes (9 -> 10, 99 -> 100), on headings and on
-	// 1e-9 deg positions (11 -> 12 digits at 100 deg of longitude).
+	// Where an integer's digit count changes (9 -> 10, 99 -> 100), on
+	// headings and on 1e-9 deg positions (11 -> 12 digits at 100 deg).
 	const struct {
-		const char *field, *want;
+		const char *body, *address, *want;
 	} cases[] = {
-		{"0", "\"sensor_heading_deg\":0.000"},      {"9.999", "\"sensor_heading_deg\":9.999"},
-		{"10", "\"sensor_heading_deg\":10.000"},    {"99.999", "\"sensor_heading_deg\":99.999"},
-		{"100", "\"sensor_heading_deg\":100.000"},  {"359.999", "\"sensor_heading_deg\":359.999"},
+		{"HCHDG,0,,,,", "HCHDG", "\"sensor_heading_deg\":0.000"},
+		{"HCHDG,9.999,,,,", "HCHDG", "\"sensor_heading_deg\":9.999"},
+		{"HCHDG,10,,,,", "HCHDG", "\"sensor_heading_deg\":10.000"},
+		{"HCHDG,99.999,,,,", "HCHDG", "\"sensor_heading_deg\":99.999"},
+		{"HCHDG,100,,,,", "HCHDG", "\"sensor_heading_deg\":100.000"},
+		{"HCHDG,359.999,,,,", "HCHDG", "\"sensor_heading_deg\":359.999"},
+		{"GPGLL,4807.2254257,N,00959.99999994,E,000000.00,A,R", "GPGLL", "\"lon_deg\":9.999999999"},
+		{"GPGLL,4807.2254257,N,01000.0000000,E,000000.00,A,R", "GPGLL", "\"lon_deg\":10.000000000"},
+		{"GPGLL,4807.2254257,N,09959.99999994,W,000000.00,A,R", "GPGLL", "\"lon_deg\":-99.999999999"},
+		{"GPGLL,4807.2254257,N,10000.0000000,W,000000.00,A,R", "GPGLL", "\"lon_deg\":-100.000000000"},
 	};
-	char buf[BB_NMEA_JSON_MAX];
 	for (const auto &c : cases) {
-		const std::string body = std::string("HCHDG,") + c.field + ",,,,";
-		uint8_t cs = 0;
-		for (char ch : body)
-			cs ^= (uint8_t)ch;
-		char tail[8];
-		std::snprintf(tail, sizeof tail, "*%02X", cs);
-		const std::string text = "$" + body + tail;
-		bb_nmea_sentence s{};
-		bb_nmea_message m;
-		s.text = text.c_str();
-		s.len = text.size();
-		s.start = '$';
-		s.has_checksum = true;
-		std::strcpy(s.address, "HCHDG");
-		ASSERT_EQ(bb_nmea_decode(&s, &m), 0) << text;
-		ASSERT_GT(bb_nmea_format_json(&s, &m, buf, sizeof(buf)), 0);
-		EXPECT_NE(std::string(buf).find(c.want), std::string::npos) << buf;
-	}
-	const struct {
-		const char *lon, *want;
-	} lons[] = {
-		{"00959.99999994,E", "\"lon_deg\":9.999999999"}, {"01000.0000000,E", "\"lon_deg\":10.000000000"},
-		{"09959.99999994,W", "\"lon_deg\":-99.999999999"}, {"10000.0000000,W", "\"lon_deg\":-100.000000000"},
-	};
-	for (const auto &c : lons) {
-		const std::string body = std::string("GPGLL,4807.2254257,N,") + c.lon + ",000000.00,A,R";
-		uint8_t cs = 0;
-		for (char ch : body)
-			cs ^= (uint8_t)ch;
-		char tail[8];
-		std::snprintf(tail, sizeof tail, "*%02X", cs);
-		const std::string text = "$" + body + tail;
-		bb_nmea_sentence s{};
-		bb_nmea_message m;
-		s.text = text.c_str();
-		s.len = text.size();
-		s.start = '$';
-		s.has_checksum = true;
-		std::strcpy(s.address, "GPGLL");
-		ASSERT_EQ(bb_nmea_decode(&s, &m), 0) << text;
-		ASSERT_GT(bb_nmea_format_json(&s, &m, buf, sizeof(buf)), 0);
-		EXPECT_NE(std::string(buf).find(c.want), std::string::npos) << buf;
+		const std::string json = jsonOf(c.body, c.address);
+		EXPECT_NE(json.find(c.want), std::string::npos) << json;
 	}
 }
 

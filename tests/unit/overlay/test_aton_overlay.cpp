@@ -9,6 +9,8 @@
 #include <bb/overlay/composer.h>
 #include <bb/overlay/palette.h>
 
+#include "overlay_scene.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,40 +18,10 @@
 using namespace bb;
 using namespace bb::overlay;
 
+using namespace overlay_scene;
+
 namespace {
 
-constexpr double kLat = -25.49, kLon = -48.49, kCamH = 44.2;
-
-pose::PoseEstimate shipPose()
-{
-	pose::PoseEstimate p;
-	p.valid = true;
-	p.has_tilt = true;
-	p.mode = pose::FusionMode::kAligned;
-	p.heading_deg = 0;
-	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(kLat, kLon);
-	const Eigen::Matrix3d R_s_c = (Eigen::Matrix3d() << 0, 0, 1, -1, 0, 0, 0, -1, 0).finished();
-	p.R_e_s = R_e_n * rotationShipFromBody().transpose();
-	p.R_e_c = p.R_e_s * R_s_c;
-	p.p_e_ec_m = geodeticToEcef({kLat, kLon, kCamH});
-	p.p_e_es_m = p.p_e_ec_m;
-	p.sigma_att_ned_deg = Eigen::Vector3d::Constant(0.05);
-	return p;
-}
-
-Vec2 measure(const std::string &s, float size, bool)
-{
-	int lines = 1, cols = 0, c = 0;
-	for (char ch : s) {
-		if (ch == '\n') {
-			lines++;
-			c = 0;
-		} else if ((ch & 0xc0) != 0x80) {
-			cols = std::max(cols, ++c);
-		}
-	}
-	return {0.55f * size * cols, 1.25f * size * lines};
-}
 
 // An aid 400 m ahead, from SOURCES.
 OverlayTarget aidAhead(uint32_t sources)
@@ -83,7 +55,7 @@ Drawn compose(const OverlayTarget &t)
 	s.grid = s.range_rings = s.trajectory = s.horizon = s.heading_tape = s.state_panel = s.zoom = false;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = shipPose();
+	in.pose = levelPose();
 	in.targets = {t};
 	Drawn d;
 	Composer::Stats st;

@@ -7,6 +7,8 @@
 #include <bb/core/geodesy.h>
 #include <bb/overlay/composer.h>
 
+#include "overlay_scene.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,42 +16,10 @@
 using namespace bb;
 using namespace bb::overlay;
 
+using namespace overlay_scene;
+
 namespace {
 
-constexpr double kLat = -25.49, kLon = -48.49, kCamH = 44.2;
-
-// A level camera kCamH above the sea, looking along heading_deg.
-pose::PoseEstimate shipPose(double heading_deg, double sigma_deg = 0.05)
-{
-	pose::PoseEstimate p;
-	p.valid = true;
-	p.has_tilt = true;
-	p.mode = pose::FusionMode::kAligned;
-	p.heading_deg = heading_deg;
-	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(kLat, kLon);
-	const Eigen::Matrix3d R_n_b = rotationFromEulerZyx({0, 0, deg2rad(heading_deg)});
-	const Eigen::Matrix3d R_s_c = (Eigen::Matrix3d() << 0, 0, 1, -1, 0, 0, 0, -1, 0).finished();
-	p.R_e_s = R_e_n * R_n_b * rotationShipFromBody().transpose();
-	p.R_e_c = p.R_e_s * R_s_c;
-	p.p_e_ec_m = geodeticToEcef({kLat, kLon, kCamH});
-	p.p_e_es_m = p.p_e_ec_m;
-	p.sigma_att_ned_deg = Eigen::Vector3d::Constant(sigma_deg);
-	return p;
-}
-
-Vec2 measure(const std::string &s, float size, bool)
-{
-	int lines = 1, cols = 0, c = 0;
-	for (char ch : s) {
-		if (ch == '\n') {
-			lines++;
-			c = 0;
-		} else if ((ch & 0xc0) != 0x80) {
-			cols = std::max(cols, ++c);
-		}
-	}
-	return {0.55f * size * cols, 1.25f * size * lines};
-}
 
 OverlayTarget aidAt(uint32_t id, double north_m, double east_m, const char *name)
 {
@@ -79,7 +49,7 @@ TEST(Composer, TargetBoxIsCentredOnItsProjection)
 	s.grid = s.range_rings = s.trajectory = s.horizon = s.heading_tape = s.state_panel = s.zoom = false;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = shipPose(0);
+	in.pose = levelPose(0);
 	in.targets = {aidAt(1, 1000, 0, "P1")};
 	DrawList dl;
 	Composer::Stats st;
@@ -108,7 +78,7 @@ TEST(Composer, NothingBehindTheCameraOrBeyondTheHorizon)
 	s.state_panel = false;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = shipPose(0);
+	in.pose = levelPose(0);
 	// Astern, and 40 km ahead (horizon of a 44 m camera: 23.7 km).
 	in.targets = {aidAt(1, -800, 0, "astern"), aidAt(2, 40000, 0, "far")};
 	DrawList dl;
@@ -125,7 +95,7 @@ TEST(Composer, LabelsNeverOverlapAndStayPut)
 	s.grid = s.range_rings = s.trajectory = s.horizon = s.zoom = false;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = shipPose(0);
+	in.pose = levelPose(0);
 	for (int i = 0; i < 30; i++) // a crowded row of buoys
 		in.targets.push_back(aidAt(10 + i, 1500 + 7 * i, -300 + 20 * i, ("B" + std::to_string(i)).c_str()));
 	DrawList a, b;
@@ -164,7 +134,7 @@ TEST(Composer, UncertainAttitudeFadesAndSaysSo)
 	OverlaySettings s;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = shipPose(0, 2.5);
+	in.pose = levelPose(0, 2.5);
 	in.pose.mode = pose::FusionMode::kDegraded;
 	in.pose.reasons = pose::kReasonNoImu;
 	in.targets = {aidAt(1, 1000, 0, "P1")};
@@ -191,7 +161,7 @@ TEST(Composer, HorizonAndGridLieOnTheSea)
 	s.highlight = s.range_rings = s.trajectory = s.heading_tape = s.state_panel = false;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = shipPose(90);
+	in.pose = levelPose(90);
 	DrawList dl;
 	c.compose(in, &dl);
 	// The horizon of a level camera 44.2 m up dips by sqrt(2h/R) = 0.213 deg
@@ -222,7 +192,7 @@ TEST(Composer, NightPaletteHasNoWhite)
 	s.palette = 2;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = shipPose(0);
+	in.pose = levelPose(0);
 	in.own.valid = true;
 	in.own.sog_m_s = 6;
 	in.own.cog_deg = 0;
@@ -245,7 +215,7 @@ TEST(Composer, SarAircraftIsDrawnAtItsAltitudeWithAnAircraftGlyph)
 	s.grid = s.range_rings = s.trajectory = s.horizon = s.heading_tape = s.state_panel = s.zoom = false;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = shipPose(0);
+	in.pose = levelPose(0);
 	OverlayTarget a = aidAt(7, 2000, 0, "RESCUE 21");
 	a.sources = kFromAis;
 	a.role = TargetRole::kAircraft;
@@ -286,7 +256,7 @@ TEST(Composer, RadarTargetWithoutAisIsACircleWithItsAge)
 	s.grid = s.range_rings = s.trajectory = s.horizon = s.heading_tape = s.state_panel = s.zoom = false;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = shipPose(0);
+	in.pose = levelPose(0);
 	OverlayTarget r = aidAt(0x20000008u, 1500, 0, "R8");
 	r.sources = kFromRadar;
 	r.role = TargetRole::kShip;

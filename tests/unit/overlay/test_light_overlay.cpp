@@ -9,6 +9,8 @@
 #include <bb/overlay/light_symbols.h>
 #include <bb/overlay/palette.h>
 
+#include "overlay_scene.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,40 +18,15 @@
 using namespace bb;
 using namespace bb::overlay;
 
+using overlay_scene::measure;
+
 namespace {
 
-constexpr double kLat = 47.29, kLon = -122.45, kCamH = 20.0;
+constexpr double kLat = 47.29, kLon = -122.45, kCamH = 20.0; // Commencement Bay, a 20 m high camera
 
-pose::PoseEstimate shipPose(double heading_deg)
+bb::pose::PoseEstimate levelPose(double heading_deg)
 {
-	pose::PoseEstimate p;
-	p.valid = true;
-	p.has_tilt = true;
-	p.mode = pose::FusionMode::kAligned;
-	p.heading_deg = heading_deg;
-	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(kLat, kLon);
-	const Eigen::Matrix3d R_n_b = rotationFromEulerZyx({0, 0, deg2rad(heading_deg)});
-	const Eigen::Matrix3d R_s_c = (Eigen::Matrix3d() << 0, 0, 1, -1, 0, 0, 0, -1, 0).finished();
-	p.R_e_s = R_e_n * R_n_b * rotationShipFromBody().transpose();
-	p.R_e_c = p.R_e_s * R_s_c;
-	p.p_e_ec_m = geodeticToEcef({kLat, kLon, kCamH});
-	p.p_e_es_m = p.p_e_ec_m;
-	p.sigma_att_ned_deg = Eigen::Vector3d::Constant(0.05);
-	return p;
-}
-
-Vec2 measure(const std::string &s, float size, bool)
-{
-	int lines = 1, cols = 0, c = 0;
-	for (char ch : s) {
-		if (ch == '\n') {
-			lines++;
-			c = 0;
-		} else if ((ch & 0xc0) != 0x80) {
-			cols = std::max(cols, ++c);
-		}
-	}
-	return {0.55f * size * cols, 1.25f * size * lines};
+	return overlay_scene::levelPose(heading_deg, 0.05, kLat, kLon, kCamH);
 }
 
 OverlayTarget litAid(double north_m, double east_m, const std::string &character)
@@ -111,7 +88,7 @@ TEST(LightOverlay, FlareFlashesByTheCharacterAtTheFrameTime)
 	// and the frame's UTC known
 	Composer c(kCam, quiet(), measure);
 	FrameInput in;
-	in.pose = shipPose(0);
+	in.pose = levelPose(0);
 	in.targets = {litAid(800, 0, "Fl G 4s")};
 	DrawList dl;
 	// WHEN the frame is 0.2 s into a period counted from 1970-01-01 UTC
@@ -149,7 +126,7 @@ TEST(LightOverlay, ColoursAndSteadyLights)
 	// S-52 flares: white and yellow lights yellow; others magenta.
 	Composer c(kCam, quiet(), measure);
 	FrameInput in;
-	in.pose = shipPose(0);
+	in.pose = levelPose(0);
 	DrawList dl;
 	in.targets = {litAid(800, 0, "F W")};
 	c.compose(in, &dl);
@@ -197,7 +174,7 @@ TEST(LightOverlay, SectorOwnShipIsIn)
 	// off, bearing 355): the red sector's character and colour.
 	Composer c(kCam, quiet(), measure);
 	FrameInput in;
-	in.pose = shipPose(355);
+	in.pose = levelPose(355);
 	OverlayTarget t = litAid(1000 * std::cos(deg2rad(355)), 1000 * std::sin(deg2rad(355)), "Oc W 4s");
 	t.light = lead;
 	in.targets = {t};
@@ -248,7 +225,7 @@ TEST(LightOverlay, ChartPanelLine)
 	s.state_panel = true;
 	Composer c(kCam, s, measure);
 	FrameInput in;
-	in.pose = shipPose(0);
+	in.pose = levelPose(0);
 	in.chart = ch;
 	in.chart.zoc = "A1";
 	DrawList dl;

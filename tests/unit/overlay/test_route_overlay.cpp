@@ -9,6 +9,8 @@
 #include <bb/overlay/composer.h>
 #include <bb/overlay/palette.h>
 
+#include "overlay_scene.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,41 +18,10 @@
 using namespace bb;
 using namespace bb::overlay;
 
+using namespace overlay_scene;
+
 namespace {
 
-constexpr double kLat = -25.49, kLon = -48.49, kCamH = 44.2;
-
-// A level camera kCamH above the sea, looking north.
-pose::PoseEstimate northPose()
-{
-	pose::PoseEstimate p;
-	p.valid = true;
-	p.has_tilt = true;
-	p.mode = pose::FusionMode::kAligned;
-	p.heading_deg = 0;
-	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(kLat, kLon);
-	const Eigen::Matrix3d R_s_c = (Eigen::Matrix3d() << 0, 0, 1, -1, 0, 0, 0, -1, 0).finished();
-	p.R_e_s = R_e_n * rotationShipFromBody().transpose();
-	p.R_e_c = p.R_e_s * R_s_c;
-	p.p_e_ec_m = geodeticToEcef({kLat, kLon, kCamH});
-	p.p_e_es_m = p.p_e_ec_m;
-	p.sigma_att_ned_deg = Eigen::Vector3d::Constant(0.05);
-	return p;
-}
-
-Vec2 measure(const std::string &s, float size, bool)
-{
-	int lines = 1, cols = 0, c = 0;
-	for (char ch : s) {
-		if (ch == '\n') {
-			lines++;
-			c = 0;
-		} else if ((ch & 0xc0) != 0x80) {
-			cols = std::max(cols, ++c);
-		}
-	}
-	return {0.55f * size * cols, 1.25f * size * lines};
-}
 
 // The sea point north/east of the camera's nadir (height dropped: on the
 // ellipsoid, where the sea is at sea_height_m 0).
@@ -76,7 +47,7 @@ const CameraModel kCam(1920, 880, 796.32, 748.41, 961.72, 438.60, {0, 0, 0, 0, 0
 FrameInput routeInput(double xte_m, bool outside)
 {
 	FrameInput in;
-	in.pose = northPose();
+	in.pose = levelPose();
 	in.own.valid = true;
 	OverlayRoute &r = in.route;
 	r.valid = true;

@@ -6,6 +6,8 @@
 #include <bb/overlay/composer.h>
 #include <bb/overlay/palette.h>
 
+#include "overlay_scene.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,21 +15,9 @@
 using namespace bb;
 using namespace bb::overlay;
 
-namespace {
+using namespace overlay_scene;
 
-Vec2 measure(const std::string &s, float size, bool)
-{
-	int lines = 1, cols = 0, c = 0;
-	for (char ch : s) {
-		if (ch == '\n') {
-			lines++;
-			c = 0;
-		} else if ((ch & 0xc0) != 0x80) {
-			cols = std::max(cols, ++c);
-		}
-	}
-	return {0.55f * size * cols, 1.25f * size * lines};
-}
+namespace {
 
 const CameraModel kCam(1920, 880, 796.32, 748.41, 961.72, 438.60, {0, 0, 0, 0, 0});
 

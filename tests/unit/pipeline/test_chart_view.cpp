@@ -15,6 +15,8 @@
 #include <bb/overlay/palette.h>
 #include <bb/pipeline/chart_view.h>
 
+#include "../overlay/overlay_scene.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,25 +27,11 @@ using namespace bb;
 
 namespace {
 
-constexpr double kLat = -25.49, kLon = -48.49, kCamH = 44.2, kRange_m = 3000;
+using overlay_scene::kCamH;
+using overlay_scene::kLat;
+using overlay_scene::kLon;
+constexpr double kRange_m = 3000;
 const CameraModel kCam(1920, 880, 796.32, 748.41, 961.72, 438.60, {0, 0, 0, 0, 0});
-
-pose::PoseEstimate northPose()
-{
-	pose::PoseEstimate p;
-	p.valid = true;
-	p.has_tilt = true;
-	p.mode = pose::FusionMode::kAligned;
-	p.heading_deg = 0;
-	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(kLat, kLon);
-	const Eigen::Matrix3d R_s_c = (Eigen::Matrix3d() << 0, 0, 1, -1, 0, 0, 0, -1, 0).finished();
-	p.R_e_s = R_e_n * rotationShipFromBody().transpose();
-	p.R_e_c = p.R_e_s * R_s_c;
-	p.p_e_ec_m = geodeticToEcef({kLat, kLon, kCamH});
-	p.p_e_es_m = p.p_e_ec_m;
-	p.sigma_att_ned_deg = Eigen::Vector3d::Constant(0.05);
-	return p;
-}
 
 overlay::Vec2 measure(const std::string &s, float size, bool)
 {
@@ -109,7 +97,7 @@ struct View {
 	View()
 	{
 		EXPECT_EQ(index.build(set), 0);
-		in.pose = northPose();
+		in.pose = overlay_scene::levelPose();
 		in.own.valid = true;
 		in.own.lat_deg = kLat;
 		in.own.lon_deg = kLon;
@@ -290,7 +278,7 @@ TEST(ChartView, TheSectorFollowsTheCameraAndABridgeKeepsItsClearance)
 	bridge.height_source = chart::HeightSource::kVerclr;
 	v.set.cells[0].shapes = {bridge};
 	ASSERT_EQ(v.index.build(v.set), 0);
-	v.in.pose = northPose();
+	v.in.pose = overlay_scene::levelPose();
 	ASSERT_GE(v.chartViewOk(false), 0);
 	ASSERT_EQ(v.in.chart_lines.size(), 1u);
 	EXPECT_EQ(v.in.chart_lines[0].kind, overlay::ChartLineKind::kBridge);
@@ -309,7 +297,7 @@ TEST(ChartView, AnAbsurdPositionGivesNothing)
 		EXPECT_TRUE(v.in.chart_lines.empty());
 	}
 	// A camera looking straight down: the whole circle.
-	pose::PoseEstimate down = northPose();
+	pose::PoseEstimate down = overlay_scene::levelPose();
 	const Eigen::Matrix3d R_n_c = (Eigen::Matrix3d() << 0, -1, 0, 1, 0, 0, 0, 0, 1).finished(); // z down
 	down.R_e_c = rotationEcefFromNed(kLat, kLon) * R_n_c;
 	EXPECT_EQ(pipeline::cameraSector(down, kCam).half_width_deg, 180.0);
