@@ -47,17 +47,14 @@ TEST(PipelineCharts, PanelNamesTheCellAndItsZoneAtOwnShip)
 	c.quality.push_back(q);
 
 	const std::string out = simulateSampleVoyage("charts", 15, {});
-	mcap::Reader reader;
-	ASSERT_EQ(reader.open(out), 0);
-	Voyage voyage;
-	ASSERT_TRUE(voyage.open(reader));
-	auto stub = std::make_unique<StubRenderer>();
-	StubRenderer *r = stub.get();
-	pipeline::Pipeline p(voyage.cfg, std::move(stub));
+	VoyageReplay v;
+	ASSERT_TRUE(v.open(out));
+	StubRenderer *r = v.r;
+	pipeline::Pipeline &p = *v.p;
 	p.setCharts(set);
 	int inside = 0, outside = 0, unlocated = 0, changes = 0, other = 0, lit_labels = 0;
 	std::string last;
-	EXPECT_EQ(voyage.run(reader, p, [&](uint64_t) {
+	EXPECT_EQ(v.run([&](uint64_t) {
 		const std::string panel = panelText(r->lists.back());
 		const bool located = panel.rfind("position unknown", 0) != 0;
 		if (panel.find("\nchart BR5PARA ed 3 upd 1 2026-12-01 \xc2\xb7 ZOC A2") != std::string::npos)

@@ -63,17 +63,14 @@ TEST(PipelineRoute, SampleRouteIsTheScenarioPlan)
 TEST(PipelineRoute, TrackerFollowsTheSimulatedShipAndThePanelShowsIt)
 {
 	const std::string out = simulateSampleVoyage("route", 30, {});
-	mcap::Reader reader;
-	ASSERT_EQ(reader.open(out), 0);
-	Voyage voyage;
-	ASSERT_TRUE(voyage.open(reader));
-	auto stub = std::make_unique<StubRenderer>();
-	StubRenderer *r = stub.get();
-	pipeline::Pipeline p(voyage.cfg, std::move(stub));
+	VoyageReplay v;
+	ASSERT_TRUE(v.open(out));
+	StubRenderer *r = v.r;
+	pipeline::Pipeline &p = *v.p;
 	p.setRoute(sampleRoute());
 	int with_pose = 0, panel_with_pose = 0, panel_without_pose = 0;
 	double xte_max_m = 0;
-	EXPECT_EQ(voyage.run(reader, p, [&](uint64_t) {
+	EXPECT_EQ(v.run([&](uint64_t) {
 		const overlay::DrawList &dl = r->lists.back();
 		const bool panel = hasText(dl, "XTE") && hasText(dl, "Canal bend");
 		if (p.lastOverlay().world_symbols) {
@@ -103,16 +100,13 @@ TEST(PipelineRoute, WithoutARouteFileTheRouteTheEcdisSendsIsFollowed)
 		s.ecdis.enabled = true;
 		s.ecdis.route_id = "CANAL";
 	});
-	mcap::Reader reader;
-	ASSERT_EQ(reader.open(out), 0);
-	Voyage voyage;
-	ASSERT_TRUE(voyage.open(reader));
-	auto stub = std::make_unique<StubRenderer>();
-	StubRenderer *r = stub.get();
-	pipeline::Pipeline p(voyage.cfg, std::move(stub));
+	VoyageReplay v;
+	ASSERT_TRUE(v.open(out));
+	StubRenderer *r = v.r;
+	pipeline::Pipeline &p = *v.p;
 	int with_pose = 0, panel_with_pose = 0;
 	double xte_max_m = 0, ecdis_xte_diff_max_m = 0;
-	EXPECT_EQ(voyage.run(reader, p, [&](uint64_t) {
+	EXPECT_EQ(v.run([&](uint64_t) {
 		if (!p.lastOverlay().world_symbols || !p.routeTracker())
 			return;
 		with_pose++;
@@ -150,13 +144,11 @@ TEST(PipelineRoute, WithoutARouteFileTheRouteTheEcdisSendsIsFollowed)
 TEST(PipelineRoute, ARouteFileWinsOverTheEcdis)
 {
 	const std::string out = simulateSampleVoyage("ecdis-file", 12, [](sim::Scenario &s) { s.ecdis.enabled = true; });
-	mcap::Reader reader;
-	ASSERT_EQ(reader.open(out), 0);
-	Voyage voyage;
-	ASSERT_TRUE(voyage.open(reader));
-	pipeline::Pipeline p(voyage.cfg, std::make_unique<StubRenderer>());
+	VoyageReplay v;
+	ASSERT_TRUE(v.open(out));
+	pipeline::Pipeline &p = *v.p;
 	p.setRoute(sampleRoute());
-	EXPECT_EQ(voyage.run(reader, p, [&](uint64_t) {}), 0);
+	EXPECT_EQ(v.run([&](uint64_t) {}), 0);
 	unlink(out.c_str());
 	EXPECT_TRUE(p.routeFromFile());
 	EXPECT_EQ(p.ecdisRoute().counters().route_sentences, 2u);

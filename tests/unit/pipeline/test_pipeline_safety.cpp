@@ -40,17 +40,14 @@ TEST(PipelineSafetyText, BroadcastFromTheSimulatorIsRaisedOnScreen)
 				t.safety_texts = {{12.0, "BUOY CANAL 5 ADRIFT, NAVIGATE WITH CAUTION"},
 						  {18.0, "BUOY CANAL 5 ADRIFT, NAVIGATE WITH CAUTION"}};
 	});
-	mcap::Reader reader;
-	ASSERT_EQ(reader.open(out), 0);
-	Voyage voyage;
-	ASSERT_TRUE(voyage.open(reader));
-	auto stub = std::make_unique<StubRenderer>();
-	StubRenderer *r = stub.get();
-	pipeline::Pipeline p(voyage.cfg, std::move(stub));
+	VoyageReplay v;
+	ASSERT_TRUE(v.open(out));
+	StubRenderer *r = v.r;
+	pipeline::Pipeline &p = *v.p;
 	uint64_t t_first_ns = 0, t_last_ns = 0;
 	std::string first, last;
 	int before = 0, frames = 0;
-	EXPECT_EQ(voyage.run(reader, p, [&](uint64_t t_ns) {
+	EXPECT_EQ(v.run([&](uint64_t t_ns) {
 		frames++;
 		ASSERT_FALSE(r->lists.empty());
 		const overlay::Text *b = banner(r->lists.back());

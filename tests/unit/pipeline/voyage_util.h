@@ -18,6 +18,7 @@
 
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -115,6 +116,26 @@ struct Voyage {
 		p.flush();
 		return ret;
 	}
+};
+
+// A simulated recording ready for the box's path: open, its recorded
+// config read, and a pipeline drawing into a stub renderer (r).
+struct VoyageReplay {
+	mcap::Reader reader;
+	Voyage voyage;
+	StubRenderer *r = nullptr;
+	std::unique_ptr<pipeline::Pipeline> p;
+
+	bool open(const std::string &path)
+	{
+		if (reader.open(path) != 0 || !voyage.open(reader))
+			return false;
+		auto stub = std::make_unique<StubRenderer>();
+		r = stub.get();
+		p = std::make_unique<pipeline::Pipeline>(voyage.cfg, std::move(stub));
+		return true;
+	}
+	int run(const std::function<void(uint64_t)> &each) { return voyage.run(reader, *p, each); }
 };
 
 } // namespace bb
