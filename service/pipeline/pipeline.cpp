@@ -329,25 +329,27 @@ void Pipeline::ecdisSentence(const bb_nmea_message &m, uint64_t t_ns)
 	switch (m.type) {
 	case BB_NMEA_WPL:
 		ecdis_->addWaypoint(m.wpl.id, m.wpl.lat_deg, m.wpl.lon_deg);
-		break;
+		return;
 	case BB_NMEA_RTE: {
 		const bb_nmea_rte &r = m.rte;
 		std::vector<std::string> ids(r.waypoint, r.waypoint + std::min<int>(r.nwaypoints, BB_NMEA_RTE_MAX));
-		ecdis_->addRouteSentence(r.total, r.number, r.mode == 'w', r.route_id, ids);
-		break;
+		// Only a completed group can give a new route (a WPL alone cannot:
+		// take() tries a group once, then waits for its next repetition).
+		route::Route route;
+		if (ecdis_->addRouteSentence(r.total, r.number, r.mode == 'w', r.route_id, ids) == 1 &&
+		    !route_from_file_ && ecdis_->take(&route))
+			followRoute(route);
+		return;
 	}
 	case BB_NMEA_RMB:
 		if (m.rmb.valid && std::isfinite(m.rmb.xte_m))
 			// RMB's steer is the direction to steer: 'L' when the ship is
 			// to starboard of the track (RouteStatus: > 0 to starboard).
 			ecdis_->steering(m.rmb.dest_id, m.rmb.steer == 'L' ? m.rmb.xte_m : -m.rmb.xte_m, t_ns);
-		break;
+		return;
 	default:
 		return;
 	}
-	route::Route r;
-	if (!route_from_file_ && ecdis_->take(&r))
-		followRoute(r);
 }
 
 void Pipeline::followRoute(const route::Route &r)
