@@ -27,6 +27,7 @@ void bindSpeedLog(Binder &b, SpeedLogInstallation &c);
 void bindShip(Binder &b, ShipConfig &c);
 
 void bindOverlays(Binder &b, OverlaysConfig &c);
+void bindVision(Binder &b, VisionConfig &c);
 
 void bindFusion(Binder &b, FusionConfig &c);
 void bindFusionImuNoise(Binder &b, FusionImuNoise &c);
@@ -34,6 +35,7 @@ void bindFusionGnss(Binder &b, FusionGnss &c);
 void bindFusionHeading(Binder &b, FusionHeading &c);
 void bindFusionWater(Binder &b, FusionWater &c);
 void bindFusionAttitude(Binder &b, FusionAttitude &c);
+void bindFusionCamera(Binder &b, FusionCamera &c);
 void bindDeviationEntry(Binder &b, DeviationEntry &c);
 
 void bindOutputs(Binder &b, OutputsConfig &c);

@@ -52,6 +52,9 @@ void bindConfig(Binder &b, Config &c)
 	b.section("fusion", c.fusion, bindFusion)
 		.doc("The INS/GNSS/heading filter that estimates where the camera points (docs/FUSION.md).");
 	b.section("overlays", c.overlays, bindOverlays).doc("What is drawn over the camera picture.");
+	b.section("vision", c.vision, bindVision)
+		.doc("Vision on the camera's frames: the sea horizon and the marks, associated with the charted aids "
+		     "(docs/VISION.md).");
 	b.section("outputs", c.outputs, bindOutputs).doc("Display, NMEA and Modbus outputs, recording.");
 	b.list("charted_aids", c.charted_aids, bindChartedAid).maxItems(10000)
 		.doc("Charted aids to navigation drawn by the overlays; may be empty.");
@@ -107,6 +110,7 @@ SpeedLogInstallation::SpeedLogInstallation() { fillDefaults(*this, cfg::bindSpee
 ShipConfig::ShipConfig() { fillDefaults(*this, cfg::bindShip); }
 InstallationConfig::InstallationConfig() { fillDefaults(*this, cfg::bindInstallation); }
 OverlaysConfig::OverlaysConfig() { fillDefaults(*this, cfg::bindOverlays); }
+VisionConfig::VisionConfig() { fillDefaults(*this, cfg::bindVision); }
 DisplayOutput::DisplayOutput() { fillDefaults(*this, cfg::bindDisplay); }
 UdpTarget::UdpTarget() { fillDefaults(*this, cfg::bindUdpTarget); }
 NmeaOutput::NmeaOutput() { fillDefaults(*this, cfg::bindNmeaOutput); }
@@ -121,6 +125,7 @@ DeviationEntry::DeviationEntry() { fillDefaults(*this, cfg::bindDeviationEntry);
 FusionHeading::FusionHeading() { fillDefaults(*this, cfg::bindFusionHeading); }
 FusionWater::FusionWater() { fillDefaults(*this, cfg::bindFusionWater); }
 FusionAttitude::FusionAttitude() { fillDefaults(*this, cfg::bindFusionAttitude); }
+FusionCamera::FusionCamera() { fillDefaults(*this, cfg::bindFusionCamera); }
 FusionConfig::FusionConfig() { fillDefaults(*this, cfg::bindFusion); }
 Config::Config() { fillDefaults(*this, cfg::bindConfig); }
 

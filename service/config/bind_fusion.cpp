@@ -129,6 +129,28 @@ void bindFusionAttitude(Binder &b, FusionAttitude &c)
 		     "this; older, they are zero with imu_less_tilt_sigma_deg.");
 }
 
+void bindFusionCamera(Binder &b, FusionCamera &c)
+{
+	b.key("enabled", c.enabled).def(false)
+		.doc("Let what the camera sees update the filter: the sea horizon's roll and pitch and the rays to "
+		     "charted marks that vision associated (needs `vision.enabled`). The camera's mounting becomes "
+		     "three more states, estimated on line from mount_sigma_deg.");
+	b.key("mount_sigma_deg", c.mount_sigma_deg).def(2.0).range(0.01, 20).unit("deg")
+		.doc("1-sigma per axis of the installation's camera mounting (installation.camera.R_s_c) as "
+		     "calibrated: the filter moves the mounting within this.");
+	b.key("mount_rw_deg_rth", c.mount_rw_deg_rth).def(0.01).range(0, 10).unit("deg/rth")
+		.doc("Random walk of the mounting per square root of an hour (a bracket that settles, a window "
+		     "frame that warms).");
+	b.key("gate_sigma", c.gate_sigma).def(4.0).range(1, 100)
+		.doc("Innovation gate of the camera's measurements in standard deviations (per component).");
+	b.key("mark_interval_s", c.mark_interval_s).def(0.5).range(0, 60).unit("s")
+		.doc("Fuse the marks of at most one frame per interval: a detector's error lasts several frames "
+		     "(the same blur, the same wave on the buoy), and fusing each frame as independent would make "
+		     "the filter believe the camera too much.");
+	b.key("horizon_interval_s", c.horizon_interval_s).def(0.5).range(0, 60).unit("s")
+		.doc("The same for the horizon (a swell's slope lasts seconds).");
+}
+
 void bindFusion(Binder &b, FusionConfig &c)
 {
 	b.key("delay_horizon_ms", c.delay_horizon_ms).def(400).range(0, 5000).unit("ms")
@@ -146,6 +168,9 @@ void bindFusion(Binder &b, FusionConfig &c)
 	b.section("water", c.water, bindFusionWater).doc("Speed through water (VHW) and the water current.");
 	b.section("attitude", c.attitude, bindFusionAttitude)
 		.doc("Roll and pitch from the ship's motion sensor (MRU, INS, autopilot): PASHR, XDR, PHTRO.");
+	b.section("camera", c.camera, bindFusionCamera)
+		.doc("The camera as a sensor: the horizon and charted marks update attitude, position and the camera's "
+		     "mounting (docs/FUSION.md).");
 }
 
 } // namespace bb::cfg

@@ -4,6 +4,31 @@
 
 namespace bb::cfg {
 
+void bindVision(Binder &b, VisionConfig &c)
+{
+	b.key("enabled", c.enabled).def(false)
+		.doc("Run the horizon and mark detectors on the camera's frames. What they find is associated with "
+		     "the charted aids the pose predicts in view; associated marks snap their symbols (snap_symbols) "
+		     "and, with fusion.camera.enabled, update the filter.");
+	b.key("every_n_frames", c.every_n_frames).def(1).range(1, 1000)
+		.doc("Vision on every n-th frame (1: each). Live, a frame vision cannot take in time is dropped and "
+		     "counted; a replay takes the same frames every time.");
+	b.key("snap_symbols", c.snap_symbols).def(true)
+		.doc("Draw an associated charted aid's symbol where the camera sees it (its detection) instead of "
+		     "where the pose projects the chart's position.");
+	b.key("mark_position_sigma_m", c.mark_position_sigma_m).def(2.0).range(0, 1000).unit("m")
+		.doc("1-sigma of a charted mark's horizontal position (a buoy swings on its mooring; 0.5 for a "
+		     "fixed beacon surveyed to ZOC A1): what a mark's ray tells the filter is worth this over its range.");
+	b.key("mark_height_sigma_m", c.mark_height_sigma_m).def(1.0).range(0, 100).unit("m")
+		.doc("1-sigma of the height of a mark's centre above the sea: the chart gives a height, not the "
+		     "body's centre, which the symbol's anchor (half the height) misses by up to a fifth of the body "
+		     "for a cone; waves lift it. Its bias is the same every frame, so this is not small.");
+	b.key("gate_sigma", c.gate_sigma).def(3.5).range(1, 100)
+		.doc("Association gate: a detection is a charted aid's when it lies within this many sigmas of its "
+		     "prediction (the pose's uncertainty and the detection's, in pixels); two aids in one gate with "
+		     "similar distances leave it unassociated (counted ambiguous).");
+}
+
 void bindOverlays(Binder &b, OverlaysConfig &c)
 {
 	b.key("highlight", c.highlight).def(true)

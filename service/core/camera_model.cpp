@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <bb/core/camera_model.h>
 
+#include <Eigen/Dense>
+
 #include <cmath>
 
 namespace bb {
@@ -39,6 +41,35 @@ bool CameraModel::projectNormalized(const Eigen::Vector2d &xy, Eigen::Vector2d *
 	const double yd = y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y;
 	*uv = Eigen::Vector2d(fx_ * xd + cx_, fy_ * yd + cy_);
 	return true;
+}
+
+bool CameraModel::undistort(const Eigen::Vector2d &uv, Eigen::Vector2d *xy) const
+{
+	const Eigen::Vector2d target((uv.x() - cx_) / fx_, (uv.y() - cy_) / fy_);
+	const double k1 = d_[0], k2 = d_[1], p1 = d_[2], p2 = d_[3], k3 = d_[4];
+	Eigen::Vector2d p = target;
+	for (int it = 0; it < 30; it++) {
+		const double x = p.x(), y = p.y(), r2 = x * x + y * y;
+		const double radial = 1 + r2 * (k1 + r2 * (k2 + r2 * k3));
+		const double dradial = k1 + r2 * (2 * k2 + 3 * k3 * r2); // d radial / d r2
+		const Eigen::Vector2d f(x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x) - target.x(),
+					y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y - target.y());
+		Eigen::Matrix2d J;
+		J << radial + 2 * x * x * dradial + 2 * p1 * y + 6 * p2 * x, 2 * x * y * dradial + 2 * p1 * x + 2 * p2 * y,
+			2 * x * y * dradial + 2 * p1 * x + 2 * p2 * y, radial + 2 * y * y * dradial + 6 * p1 * y + 2 * p2 * x;
+		const double det = J.determinant();
+		if (!(std::fabs(det) > 1e-12))
+			return false;
+		const Eigen::Vector2d step = J.inverse() * f;
+		p -= step;
+		if (step.norm() < 1e-13) {
+			if (p.squaredNorm() > r2_max_)
+				return false;
+			*xy = p;
+			return true;
+		}
+	}
+	return false;
 }
 
 bool CameraModel::project(const Eigen::Vector3d &p_c, Eigen::Vector2d *uv, double min_z_m) const

@@ -90,6 +90,11 @@ TruthEvaluator::TruthEvaluator(const Config &cfg, const std::string &scenario_ya
 		if (sim::loadScenarioString(scenario_yaml, "(recorded scenario)", sc, errors) == 0) {
 			world_ = std::make_unique<WorldFrame>(Geodetic{sc.origin[0], sc.origin[1], sc.origin[2]});
 			r_.scenario = sc.name;
+			if (!sc.cameras.empty()) {
+				for (int i = 0; i < 9; i++)
+					R_s_c_true_(i / 3, i % 3) = sc.cameras[0].R_s_c[i];
+				have_mount_truth_ = true;
+			}
 		}
 	}
 }
@@ -128,12 +133,35 @@ void TruthEvaluator::onMessage(const mcap::Message &m, const mcap::Reader &reade
 		onTruthObjects(m.data.data(), m.data.size());
 }
 
-int evaluateRecording(mcap::Reader &reader, FusionReplayResult *out, std::string *why)
+void TruthEvaluator::setOracle(const OracleVision &o, std::function<void(const pipeline::VisionResult &)> sink)
+{
+	oracle_ = o;
+	oracle_sink_ = std::move(sink);
+	oracle_rng_ = o.seed * 0x9E3779B97F4A7C15ull + 1;
+}
+
+// Box-Muller on a splitmix64 stream: the same numbers on every machine.
+double TruthEvaluator::oracleNormal()
+{
+	auto next = [this]() {
+		uint64_t z = (oracle_rng_ += 0x9E3779B97F4A7C15ull);
+		z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+		z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+		return ((z ^ (z >> 31)) >> 11) * (1.0 / 9007199254740992.0);
+	};
+	const double u1 = std::max(next(), 1e-300), u2 = next();
+	return std::sqrt(-2 * std::log(u1)) * std::cos(2 * kPi * u2);
+}
+
+int evaluateRecording(mcap::Reader &reader, FusionReplayResult *out, std::string *why, const OracleVision &oracle,
+		      const std::function<void(Config &)> &adjust_config)
 {
 	Config cfg;
 	int ret = ingest::recordedConfig(reader.metadata(), &cfg, why);
 	if (ret < 0)
 		return ret;
+	if (adjust_config)
+		adjust_config(cfg);
 	std::string scenario_yaml;
 	for (const auto &[name, kv] : reader.metadata())
 		if (name == rec::kScenarioMetadata && kv.count("yaml"))
@@ -141,6 +169,8 @@ int evaluateRecording(mcap::Reader &reader, FusionReplayResult *out, std::string
 	pipeline::Pipeline p(cfg, nullptr);
 	ingest::RecordingRouter router(cfg);
 	TruthEvaluator ev(cfg, scenario_yaml);
+	if (oracle.enabled)
+		ev.setOracle(oracle, [&p](const pipeline::VisionResult &v) { p.visionInput(v); });
 	pipeline::ReplayHooks hooks;
 	hooks.before = [&](const mcap::Message &m) { ev.onMessage(m, reader, p.fusion()); };
 	ret = pipeline::replayRecording(reader, p, router, hooks);
@@ -215,8 +245,11 @@ void TruthEvaluator::onTruthShip(const uint8_t *data, size_t len, const fusion::
 	}
 	// Table 7's test point: 2 km ahead, 500 m to starboard, 13 m up, in the
 	// ship frame, seen with the true and with the estimated camera pose.
-	const Eigen::Matrix3d R_s_c = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
-		cfg_.installation.camera.R_s_c.data());
+	// The true camera: the simulator's mounting (the configuration's may
+	// be wrong on purpose, cameras[].config_error_deg).
+	const Eigen::Matrix3d R_s_c = have_mount_truth_ ? R_s_c_true_
+							: Eigen::Matrix3d(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+								  cfg_.installation.camera.R_s_c.data()));
 	const Eigen::Vector3d p_s_sc = Eigen::Map<const Eigen::Vector3d>(cfg_.installation.camera.p_s_sc_m.data());
 	const Eigen::Vector3d p_s_sR_e = p_s_sR; // reference point, for the true ship origin
 	const Eigen::Vector3d p_e_es = p_e_R - R_e_s * p_s_sR_e;
@@ -234,6 +267,14 @@ void TruthEvaluator::onTruthShip(const uint8_t *data, size_t len, const fusion::
 		s.pix_2km = (uv_e - uv_t).norm();
 	else
 		s.pix_2km = NAN;
+	if (have_mount_truth_) {
+		const Eigen::AngleAxisd aa(Eigen::Matrix3d(f.mountR_s_c() * R_s_c_true_.transpose()));
+		const Eigen::Vector3d sig = f.mountSigma_rad();
+		for (int k = 0; k < 3; k++) {
+			s.err_mount_deg[k] = rad2deg(aa.angle() * aa.axis()(k));
+			s.sig_mount_deg[k] = rad2deg(sig(k));
+		}
+	}
 	s.mode = (int)e.mode;
 	s.reasons = e.reasons;
 	r_.series.push_back(s);
@@ -252,18 +293,42 @@ void TruthEvaluator::onTruthCamera(const uint8_t *data, size_t len, const fusion
 	const ShipConfig &ship = cfg_.installation.ship;
 	sea_h_est_ = pose::seaSurfaceHeight_m(cam_est_, Eigen::Vector3d(ship.length_m / 2, 0, ship.draft_m));
 	have_cam_ = true;
+	if (oracle_sink_) {
+		// The horizon as the detector reports it: the local down in
+		// camera axes (bb/vision/horizon.h), with the oracle's noise.
+		const Geodetic g = ecefToGeodetic(p_e_ec_true_);
+		const Eigen::Vector3d d = R_e_c_true_.transpose() * rotationEcefFromNed(g.lat_deg, g.lon_deg).col(2);
+		const double s = deg2rad(oracle_.horizon_sigma_deg);
+		oracle_frame_ = pipeline::VisionResult{};
+		oracle_frame_.t_ns = c.t_mono_ns;
+		oracle_frame_.horizon_found = true;
+		oracle_frame_.horizon_roll_rad = std::atan2(-d.x(), d.y()) + s * oracleNormal();
+		oracle_frame_.horizon_pitch_rad = std::asin(std::clamp(d.z(), -1.0, 1.0)) + s * oracleNormal();
+		oracle_frame_.horizon_sigma_roll_rad = s;
+		oracle_frame_.horizon_sigma_pitch_rad = s;
+	}
 }
 
 void TruthEvaluator::onTruthObjects(const uint8_t *data, size_t len)
 {
 	sim::TruthObjectsHeader h;
-	if (!have_cam_ || !cam_est_.valid || !sim::unpackTruth(data, len, 0, &h) || h.t_mono_ns != cam_t_ns_)
+	if (!have_cam_ || !sim::unpackTruth(data, len, 0, &h) || h.t_mono_ns != cam_t_ns_)
 		return;
+	const bool oracle = oracle_sink_ && oracle_frame_.t_ns == h.t_mono_ns;
 	for (uint32_t i = 0; i < h.count; i++) {
 		sim::TruthObject o;
 		if (!sim::unpackTruth(data, len, sizeof(h) + i * sizeof(o), &o))
 			break;
 		if (o.kind != sim::kTruthAid || !o.in_view)
+			continue;
+		if (oracle && o.unoccluded && o.range_m > 20) {
+			pipeline::VisionDetection dt;
+			dt.u_px = o.u_px + oracle_.sigma_px * oracleNormal();
+			dt.v_px = o.v_px + oracle_.sigma_px * oracleNormal();
+			dt.sigma_px = oracle_.sigma_px;
+			oracle_frame_.detections.push_back(dt);
+		}
+		if (!cam_est_.valid)
 			continue;
 		// Where the overlay draws it: at the charted position, its height
 		// above the sea on the estimated sea surface (a floating mark is
@@ -282,6 +347,10 @@ void TruthEvaluator::onTruthObjects(const uint8_t *data, size_t len)
 		r.range_m = o.range_m;
 		r.err_px = (uv_e - uv_t).norm();
 		r_.registration.push_back(r);
+	}
+	if (oracle) {
+		oracle_sink_(oracle_frame_);
+		oracle_frame_.t_ns = 0;
 	}
 }
 

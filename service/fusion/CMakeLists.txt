@@ -7,7 +7,7 @@
 # include/.
 add_library(bb_fusion STATIC
   mechanize.cpp error_state.cpp measurement_models.cpp deviation.cpp
-  fusion.cpp delay_queue.cpp alignment.cpp gnss_update.cpp heading_update.cpp water_update.cpp attitude_update.cpp gnss_consistency.cpp imu_less.cpp pose.cpp
+  fusion.cpp delay_queue.cpp alignment.cpp gnss_update.cpp heading_update.cpp water_update.cpp attitude_update.cpp camera_update.cpp gnss_consistency.cpp imu_less.cpp pose.cpp
   status.cpp)
 target_include_directories(bb_fusion PUBLIC include)
 target_link_libraries(bb_fusion PUBLIC bb_pose bb_core bb_common Eigen3::Eigen PRIVATE bb_build_flags)

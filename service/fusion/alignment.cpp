@@ -75,8 +75,14 @@ bool Fusion::tryAlign(const bb_imu_sample &s)
 	const double h = std::isnan(ellipsoidHeight(f)) ? 0.0 : ellipsoidHeight(f);
 	const Eigen::Matrix3d R_e_n = rotationEcefFromNed(f.lat_deg, f.lon_deg);
 
+	// The camera's mounting outlives a re-alignment: what the camera taught
+	// the filter about its bracket is not what an IMU gap lost.
+	const bool had_mount = aligned_once_;
+	const Eigen::Matrix3d R_s_c = had_mount ? x_.R_s_c : p_.R_s_c;
+	const Eigen::Matrix3d P_mount = kf_.P.block<3, 3>(kMnt, kMnt);
 	x_ = NavState{};
 	x_.t_ns = s.hdr.t_meas_ns;
+	x_.R_s_c = R_s_c;
 	// Chip axes to ECEF: chip to body (R_b_i), body to NED, NED to ECEF.
 	// (It was R_b_i transposed, which is the same matrix only for a chip
 	// mounted along the ship's axes or turned 180 degrees about one:
@@ -117,6 +123,12 @@ bool Fusion::tryAlign(const bb_imu_sample &s)
 	// The current: nothing known until a speed log and GNSS disagree.
 	current_ne_m_s_.setZero();
 	P.block<2, 2>(kCur, kCur) = Eigen::Matrix2d::Identity() * p_.current_sigma_m_s * p_.current_sigma_m_s;
+	// The mounting: the installer's calibration, as good as the
+	// installation says (zero without camera aiding: then nothing moves it).
+	P.block<3, 3>(kMnt, kMnt) = had_mount ? P_mount
+					      : Eigen::Matrix3d(Eigen::Matrix3d::Identity() * p_.camera.mount_sigma_rad *
+								p_.camera.mount_sigma_rad * (p_.camera.enabled ? 1.0 : 0.0));
+	aligned_once_ = true;
 	// The position came from the fix, so its error is the fix's error: the
 	// GNSS error state (estimate 0, error -b) is anti-correlated with it.
 	P.block<3, 3>(kPos, kGnssErr) = -Pb;

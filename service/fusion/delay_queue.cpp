@@ -183,6 +183,10 @@ void Fusion::fuseDue(uint64_t t_ns)
 			fuseWaterSpeed(pd.water);
 		else if (pd.kind == Pending::kRot)
 			fuseRateOfTurn(pd.rot);
+		else if (pd.kind == Pending::kMark)
+			fuseCameraMark(pd.mark);
+		else if (pd.kind == Pending::kHorizon)
+			fuseHorizon(pd.horizon);
 		else
 			fuseAttitude(pd.attitude);
 	}

@@ -65,11 +65,13 @@ void ErrorStateFilter::predict(const NavState &s, const ImuIncrement &inc, const
 	const double qc = q.current_rw_m_s_rts * q.current_rw_m_s_rts * dt;
 	P(kCur, kCur) += qc;
 	P(kCur + 1, kCur + 1) += qc;
+	const double qm = q.mount_rw_rad_rts * q.mount_rw_rad_rts * dt;
 	for (int k = 0; k < 3; k++) {
 		P(kAtt + k, kAtt + k) += qg;
 		P(kVel + k, kVel + k) += qa;
 		P(kBa + k, kBa + k) += qba;
 		P(kBg + k, kBg + k) += qbg;
+		P(kMnt + k, kMnt + k) += qm;
 	}
 	P = 0.5 * (P + P.transpose()).eval();
 }
@@ -128,6 +130,12 @@ void applyCorrection(NavState &s, Eigen::Vector3d &gnss_error_e_m, Eigen::Vector
 	s.b_g_rad_s -= dx.segment<3>(kBg);
 	gnss_error_e_m -= dx.segment<3>(kGnssErr);
 	current_ne_m_s -= dx.segment<2>(kCur);
+	// Only when the camera moved it: a filter without camera aiding keeps
+	// the installation's matrix to the bit.
+	if (!dx.segment<3>(kMnt).isZero(0)) {
+		s.R_s_c = (Eigen::Matrix3d::Identity() - skew(dx.segment<3>(kMnt))) * s.R_s_c;
+		orthonormalize(s.R_s_c);
+	}
 }
 
 } // namespace bb::fusion

@@ -22,6 +22,9 @@ Fusion::Fusion(const FusionParams &p) : p_(p)
 	extrinsics_.p_s_si_m = p_.p_s_si_m;
 	extrinsics_.R_s_c = p_.R_s_c;
 	extrinsics_.p_s_sc_m = p_.p_s_sc_m;
+	x_.R_s_c = p_.R_s_c;
+	// Without camera aiding the mounting is the installation's and stays so.
+	p_.noise.mount_rw_rad_rts = p_.camera.enabled ? p_.camera.mount_rw_rad_rts : 0.0;
 	// The largest horizon is never below the least (a config that says so
 	// is read as the least), so that the clamp below has a range.
 	p_.delay_horizon_max_s = std::max(p_.delay_horizon_s, p_.delay_horizon_max_s);

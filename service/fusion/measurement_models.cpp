@@ -153,4 +153,51 @@ MeasurementModel<1> headingModel(const NavState &x, const Eigen::Matrix3d &R_i_b
 	return m;
 }
 
+MeasurementModel<2> cameraMarkModel(const NavState &x, const Eigen::Matrix3d &R_i_s, const Eigen::Vector3d &l_i_ic_m,
+				    const Eigen::Vector3d &p_e_mark_m, Eigen::Vector3d *p_c_m)
+{
+	MeasurementModel<2> m;
+	m.H.setZero();
+	const Eigen::Matrix3d R_e_s = x.R_e_i * R_i_s;
+	const Eigen::Matrix3d R_c_e = (R_e_s * x.R_s_c).transpose();
+	const Eigen::Vector3d r_e = p_e_mark_m - x.p_e_ei_m - x.R_e_i * l_i_ic_m; // camera to mark
+	const Eigen::Vector3d p_c = R_c_e * r_e;
+	*p_c_m = p_c;
+	if (!(p_c.z() > 0)) {
+		m.h.setZero();
+		return m;
+	}
+	m.h << p_c.x() / p_c.z(), p_c.y() / p_c.z();
+	Eigen::Matrix<double, 2, 3> d_dpc;
+	d_dpc << 1 / p_c.z(), 0, -p_c.x() / (p_c.z() * p_c.z()), 0, 1 / p_c.z(), -p_c.y() / (p_c.z() * p_c.z());
+	// An attitude error turns the camera about the IMU: d p_c = R_c_e
+	// [(mark - IMU) x] dpsi; a position error moves it, -R_c_e dp; a
+	// mounting error turns it in the ship's axes, R_c_s [r_s x] dm.
+	const Eigen::Vector3d from_imu_e = p_e_mark_m - x.p_e_ei_m;
+	const Eigen::Vector3d r_s = R_e_s.transpose() * r_e;
+	m.H.block<2, 3>(0, kAtt) = -d_dpc * R_c_e * skew(from_imu_e);
+	m.H.block<2, 3>(0, kPos) = d_dpc * R_c_e;
+	m.H.block<2, 3>(0, kMnt) = -d_dpc * x.R_s_c.transpose() * skew(r_s);
+	return m;
+}
+
+MeasurementModel<2> horizonModel(const NavState &x, const Eigen::Matrix3d &R_i_s)
+{
+	const Geodetic g = ecefToGeodetic(x.p_e_ei_m);
+	const Eigen::Vector3d d_e = rotationEcefFromNed(g.lat_deg, g.lon_deg).col(2); // local down
+	const Eigen::Matrix3d R_e_s = x.R_e_i * R_i_s;
+	const Eigen::Vector3d d_s = R_e_s.transpose() * d_e;
+	const Eigen::Vector3d d = x.R_s_c.transpose() * d_s;
+	MeasurementModel<2> m;
+	m.h << std::atan2(-d.x(), d.y()), std::asin(std::clamp(d.z(), -1.0, 1.0));
+	const double q = std::max(d.x() * d.x() + d.y() * d.y(), 1e-12);
+	Eigen::Matrix<double, 2, 3> d_dd;
+	d_dd << -d.y() / q, d.x() / q, 0, 0, 0, 1 / std::sqrt(std::max(1 - d.z() * d.z(), 1e-12));
+	// d_c = R_c_e (d_e + [d_e x] dpsi) and R_c_s (d_s + [d_s x] dm).
+	m.H.setZero();
+	m.H.block<2, 3>(0, kAtt) = -d_dd * (R_e_s * x.R_s_c).transpose() * skew(d_e);
+	m.H.block<2, 3>(0, kMnt) = -d_dd * x.R_s_c.transpose() * skew(d_s);
+	return m;
+}
+
 } // namespace bb::fusion

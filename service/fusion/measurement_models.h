@@ -56,6 +56,22 @@ MeasurementModel<1> headingModel(const NavState &x, const Eigen::Matrix3d &R_i_b
 // ship's axes reports.
 MeasurementModel<2> rollPitchModel(const NavState &x, const Eigen::Matrix3d &R_i_b);
 
+// A charted mark seen by the camera: the undistorted normalised image
+// coordinates (x / z, y / z) of the mark's position p_e_mark_m in camera
+// axes. The camera sits at l_i_ic_m from the IMU (chip axes) and is turned
+// by R_i_s (ship axes into chip axes) and the state's mounting R_s_c.
+// *p_c_m gets the mark in camera axes (z <= 0: behind the camera, no
+// model).
+MeasurementModel<2> cameraMarkModel(const NavState &x, const Eigen::Matrix3d &R_i_s, const Eigen::Vector3d &l_i_ic_m,
+				    const Eigen::Vector3d &p_e_mark_m, Eigen::Vector3d *p_c_m);
+
+// The sea horizon seen by the camera: the local down (the ellipsoid's
+// normal at the camera) in camera axes as the angles the horizon detector
+// reports, roll = atan2(-d_x, d_y) and pitch = asin(d_z)
+// (bb/vision/horizon.h). The position's part (1 / R per metre) is left
+// out, as for the heading.
+MeasurementModel<2> horizonModel(const NavState &x, const Eigen::Matrix3d &R_i_s);
+
 // Heading (yaw of ZYX) of a body-to-NED rotation and its derivative with
 // respect to a small rotation a applied on the left, R' = (I + [a x]) R.
 double headingOf(const Eigen::Matrix3d &R_n_b, Eigen::RowVector3d *d_da);

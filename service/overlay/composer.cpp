@@ -94,6 +94,23 @@ void targetSymbol(const Box &b, uint32_t sources, float width, Rgba c, DrawList 
 // A radar (ARPA) target without AIS: a circle, as on the radar display
 // (IEC 62388 draws a tracked target as a circle), so that it is never read
 // as an AIS ship's box.
+// A mark the camera sees: short ticks from the box's sides toward its
+// centre, so that a symbol on what the camera found is told from one on
+// where the chart and the pose put it.
+void seenTicks(const Box &b, Rgba c, DrawList *out)
+{
+	const float cx = (b.x0 + b.x1) / 2, cy = (b.y0 + b.y1) / 2, k = 0.25f * (b.x1 - b.x0);
+	const float ends[4][4] = {{b.x0, cy, b.x0 + k, cy}, {b.x1, cy, b.x1 - k, cy}, {cx, b.y0, cx, b.y0 + k},
+				  {cx, b.y1, cx, b.y1 - k}};
+	for (const auto &e : ends) {
+		Polyline l;
+		l.width_px = 2.0f;
+		l.colour = c;
+		l.points = {{e[0], e[1]}, {e[2], e[3]}};
+		out->lines.push_back(l);
+	}
+}
+
 void radarSymbol(const Box &b, float width, Rgba c, DrawList *out)
 {
 	const float cx = (b.x0 + b.x1) / 2, cy = (b.y0 + b.y1) / 2, r = (b.x1 - b.x0) / 2;
@@ -265,6 +282,8 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 		Eigen::Vector2d uv;
 		if (!cam_.project(p_c, &uv, 1.0) || !cam_.inImage(uv))
 			continue;
+		if (t->seen)
+			uv = Eigen::Vector2d(t->seen_u_px, t->seen_v_px);
 		const double px = std::clamp(0.5 * cam_.fx() * t->size_m / std::max(d, 1.0), 9.0, 80.0);
 		const Box b{(float)(uv.x() - px), (float)(uv.y() - px), (float)(uv.x() + px), (float)(uv.y() + px)};
 		placed.push_back({t, b, uv, cam_.fx() * t->size_m / std::max(d, 1.0)});
@@ -287,6 +306,8 @@ void Composer::compose(const FrameInput &in, DrawList *out, Stats *stats)
 			radarSymbol(pl.box, t.caution || t.selected ? 3.0f : 2.0f, c, out);
 		else
 			targetSymbol(pl.box, t.sources, t.caution || t.selected ? 3.0f : 2.0f, c, out);
+		if (t.seen)
+			seenTicks(pl.box, c, out);
 		st.targets_drawn++;
 		st.centres.push_back({t.id, {(float)pl.uv.x(), (float)pl.uv.y()}});
 		const std::string text = targetLabel(t);

@@ -2,6 +2,8 @@
 #include <bb/pipeline/pipeline.h>
 #include <bb/pipeline/chart_view.h>
 
+#include "pipeline_internal.h"
+
 #include <bb/capture/frame_codec.h>
 #include <bb/chart/chart_index.h>
 #include <bb/chart/chart_quality.h>
@@ -33,6 +35,8 @@ constexpr double kChartLookup_m = 20.0;
 // cell) is not paid every frame.
 constexpr double kChartViewMove_m = 25.0;
 constexpr double kChartViewTurn_deg = 3.0;
+
+} // namespace
 
 overlay::TargetRole roleOf(const nav::Target &t)
 {
@@ -71,6 +75,8 @@ overlay::TargetRole roleOf(const nav::Target &t)
 		return overlay::TargetRole::kSpecial;
 	}
 }
+
+namespace {
 
 std::string typeOf(const nav::Target &t)
 {
@@ -591,6 +597,15 @@ overlay::FrameInput Pipeline::frameInput(uint64_t t_ns)
 		o.virtual_aid = t.kind == nav::TargetKind::kAid && t.virtual_aid;
 		o.off_position = ais_now && t.off_position;
 		o.ais_offset_m = ais_now && t.ais_position_disagrees ? t.ais_offset_m : NAN;
+		// Seen by the camera in this very frame (visionInput).
+		if (snap_t_ns_ == t_ns) {
+			const auto s = snaps_.find(o.id);
+			if (s != snaps_.end()) {
+				o.seen = true;
+				o.seen_u_px = s->second.first;
+				o.seen_v_px = s->second.second;
+			}
+		}
 		in.targets.push_back(o);
 	}
 	safetyInput(t_ns, &in);
@@ -653,7 +668,7 @@ int Pipeline::frame(const capture::Frame &f)
 {
 	st_.frames_in++;
 	const CameraInstallation &k = cfg_.installation.camera;
-	if (!renderer_) {
+	if (!renderer_ && !vision_) {
 		// Nothing to draw on (replay --report, a box without a display):
 		// the overlay is composed from the header's size, the pixels stay
 		// undecoded.
@@ -674,6 +689,7 @@ int Pipeline::frame(const capture::Frame &f)
 		st_.frames_undecodable++;
 		return 0;
 	}
+	runVision(img.rgb.data(), (int)img.width_px, (int)img.height_px, f.frame.hdr.t_meas_ns);
 	return renderAndEmit(img.rgb.data(), (int)img.width_px, (int)img.height_px, f.frame.hdr.t_meas_ns);
 }
 

@@ -74,6 +74,12 @@ FusionParams fusionParamsFromConfig(const Config &c)
 	p.attitude_interval_s = f.attitude.interval_s;
 	p.attitude_correlation_s = f.attitude.correlation_s;
 	p.attitude_timeout_s = f.attitude.timeout_s;
+	p.camera.enabled = f.camera.enabled;
+	p.camera.mount_sigma_rad = deg2rad(f.camera.mount_sigma_deg);
+	p.camera.mount_rw_rad_rts = deg2rad(f.camera.mount_rw_deg_rth) / 60.0; // per root hour -> per root second
+	p.camera.gate_sigma = f.camera.gate_sigma;
+	p.camera.mark_interval_s = f.camera.mark_interval_s;
+	p.camera.horizon_interval_s = f.camera.horizon_interval_s;
 	p.heading_gate_sigma = f.heading.gate_sigma;
 	p.heading_timeout_s = f.heading.timeout_s;
 	p.heading_freeze_s = f.heading.freeze_s;

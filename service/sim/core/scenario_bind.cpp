@@ -98,6 +98,10 @@ void bindCamera(Binder &b, CameraSpec &c)
 	b.key("exposure_ms", c.exposure_ms).def(c.exposure_ms).range(0.01, 100).unit("ms").doc("Exposure time.");
 	b.key("latency_ms", c.latency_ms).def(c.latency_ms).range(0, 1000).unit("ms")
 		.doc("Start of exposure to the frame's arrival at the driver.");
+	b.key("config_error_deg", c.config_error_deg).def(c.config_error_deg).range(-20, 20).unit("deg")
+		.doc("The box's configuration has the mounting wrong by this: roll, pitch, yaw about the ship's x "
+		     "(forward), y (left) and z (up) axes, applied to R_s_c in the recording's installation "
+		     "(bb.config); the simulated camera looks along R_s_c. Tests the on-line mounting estimate.");
 }
 
 void bindWindow(Binder &b, TimeWindow &c)

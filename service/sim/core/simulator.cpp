@@ -172,6 +172,15 @@ std::string installationYaml(const Scenario &s, const WorldScene &scene)
 		c.installation.camera.distortion = cam.distortion;
 		c.installation.camera.p_s_sc_m = cam.p_s_sc_m;
 		c.installation.camera.R_s_c = cam.R_s_c;
+		const auto &e = cam.config_error_deg;
+		if (e[0] != 0 || e[1] != 0 || e[2] != 0) {
+			Eigen::Matrix3d R;
+			for (int i = 0; i < 9; i++)
+				R(i / 3, i % 3) = cam.R_s_c[i];
+			R = rotZ(deg2rad(e[2])) * rotY(deg2rad(e[1])) * rotX(deg2rad(e[0])) * R;
+			for (int i = 0; i < 9; i++)
+				c.installation.camera.R_s_c[i] = R(i / 3, i % 3);
+		}
 	}
 	for (size_t i = 0; i < s.aids.size(); i++) {
 		const AidSpec &a = s.aids[i];

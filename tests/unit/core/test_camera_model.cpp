@@ -54,6 +54,30 @@ TEST(CameraModel, MatchesOpenCvProjectPoints)
 	EXPECT_LT(c, 0.01);
 }
 
+TEST(CameraModel, UndistortInvertsProjectAndMatchesOpenCv)
+{
+	// The vision code's pixels back to rays: the inverse of project() to
+	// 1e-6 px, and cv::undistortPoints agrees (it iterates a fixed number
+	// of times, so to 1e-3 of a normalised unit's thousandth).
+	const bb::CameraModel cam(1280, 720, 1000, 1010, 640, 360, {-0.05, 0.01, 0.001, -0.0005, 0.002});
+	const cv::Mat K = (cv::Mat_<double>(3, 3) << 1000, 0, 640, 0, 1010, 360, 0, 0, 1);
+	const cv::Mat D = (cv::Mat_<double>(1, 5) << -0.05, 0.01, 0.001, -0.0005, 0.002);
+	std::mt19937 rng(5);
+	std::uniform_real_distribution<double> ux(0, 1279), uy(0, 719);
+	for (int i = 0; i < 200; i++) {
+		const Eigen::Vector2d uv(ux(rng), uy(rng));
+		Eigen::Vector2d xy, back;
+		ASSERT_TRUE(cam.undistort(uv, &xy));
+		ASSERT_TRUE(cam.projectNormalized(xy, &back));
+		EXPECT_LT((back - uv).norm(), 1e-6);
+		std::vector<cv::Point2d> in{{uv.x(), uv.y()}}, out;
+		cv::undistortPoints(in, out, K, D, cv::noArray(), cv::noArray(),
+				    cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50, 1e-12));
+		EXPECT_NEAR(out[0].x, xy.x(), 1e-6);
+		EXPECT_NEAR(out[0].y, xy.y(), 1e-6);
+	}
+}
+
 TEST(CameraModel, RefusesPointsBehindTheCamera)
 {
 	const bb::CameraModel m(1280, 720, 1000, 1000, 640, 360, {0, 0, 0, 0, 0});

@@ -16,3 +16,5 @@ set_tests_properties(fusion_targets fusion_faults fusion_nees PROPERTIES TIMEOUT
 # cells file (config/scenarios/envelope/cells.yaml).
 bb_add_gtest(fusion_envelope SOURCES test_fusion_envelope.cpp LIBS bb_eval bb_sim bb_fusion)
 set_tests_properties(fusion_envelope PROPERTIES TIMEOUT 1200)
+bb_add_gtest(fusion_camera SOURCES test_fusion_camera.cpp LIBS bb_eval bb_sim bb_fusion)
+set_tests_properties(fusion_camera PROPERTIES TIMEOUT 900 COST 700)

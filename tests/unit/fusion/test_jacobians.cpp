@@ -75,6 +75,8 @@ Case randomCase(std::mt19937 &rng)
 	c.accel = c.x.R_e_i.transpose() * f_e + c.x.b_a_m_s2;
 	c.gyro = Eigen::Vector3d(u(-0.2, 0.2), u(-0.2, 0.2), u(-0.2, 0.2)) + c.x.b_g_rad_s;
 	c.l_i_sa = Eigen::Vector3d(u(-60, 60), u(-60, 60), u(-60, 60));
+	// A camera looking anywhere from the ship.
+	c.x.R_s_c = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
 	return c;
 }
 
@@ -100,6 +102,7 @@ void perturb(NavState &x, Eigen::Vector3d &n_e, Eigen::Vector2d &c_ne, const Sta
 	x.b_g_rad_s += d.segment<3>(kBg);
 	n_e += d.segment<3>(kGnssErr);
 	c_ne += d.segment<2>(kCur);
+	x.R_s_c = expRotation(d.segment<3>(kMnt)) * x.R_s_c;
 }
 
 // est (-) truth.
@@ -114,6 +117,7 @@ StateVector errorOf(const NavState &est, const Eigen::Vector3d &n_est, const Eig
 	d.segment<3>(kBg) = est.b_g_rad_s - tru.b_g_rad_s;
 	d.segment<3>(kGnssErr) = n_est - n_tru;
 	d.segment<2>(kCur) = c_est - c_tru;
+	d.segment<3>(kMnt) = logRotation(est.R_s_c * tru.R_s_c.transpose());
 	return d;
 }
 
@@ -128,7 +132,7 @@ StateVector steps()
 	StateVector h;
 	h << Eigen::Vector3d::Constant(1e-2), Eigen::Vector3d::Constant(10.0), Eigen::Vector3d::Constant(100.0),
 		Eigen::Vector3d::Constant(1.0), Eigen::Vector3d::Constant(0.1), Eigen::Vector3d::Constant(1.0),
-		Eigen::Vector2d::Constant(0.1);
+		Eigen::Vector3d::Constant(1e-2), Eigen::Vector2d::Constant(0.1);
 	return h;
 }
 
@@ -201,9 +205,9 @@ Jacobian codeF(const Case &c, ImuIncrement *inc_out = nullptr)
 // H by central differences of a measurement model: y = z - h(x (+) d), so
 // H = -dh/dd.
 template <int M, class Model>
-Eigen::Matrix<double, M, kStates> numericH(const Case &c, Model model, bool angle = false)
+Eigen::Matrix<double, M, kStates> numericH(const Case &c, Model model, bool angle = false,
+					   const StateVector &h = steps())
 {
-	const StateVector h = steps();
 	const Eigen::Matrix<double, M, 1> h0 = model(c.x, c.n_e, c.c_ne);
 	auto innovation = [&](const StateVector &d) {
 		NavState x = c.x;
@@ -223,8 +227,8 @@ Eigen::Matrix<double, M, kStates> numericH(const Case &c, Model model, bool angl
 	return H;
 }
 
-const char *const kBlockNames[] = {"att", "vel", "pos", "ba", "bg", "gnss", "cur"};
-constexpr int kBlocks = 7; // of three states, the current's of two
+const char *const kBlockNames[] = {"att", "vel", "pos", "ba", "bg", "gnss", "mnt", "cur"};
+constexpr int kBlocks = 8; // of three states, the current's of two
 
 constexpr int kCases = 25;
 
@@ -297,7 +301,7 @@ TEST(Jacobians, ErrorDynamicsF)
 	//  - position rows: floor 1e-4, ECEF positions rounded to 1e-9 m
 	//    divided by step and interval; the only term is the identity;
 	//  - bias, GNSS-error and current rows: exact to 1e-12; the decay 1 / 60 s.
-	const double tol[kBlocks] = {1e-8, 1e-7, 1e-3, 1e-10, 1e-10, 1e-10, 1e-10};
+	const double tol[kBlocks] = {1e-8, 1e-7, 1e-3, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10};
 	for (int br = 0; br < kBlocks; br++)
 		for (int bc = 0; bc < kBlocks; bc++)
 			EXPECT_LT(worst.e[br][bc], tol[br]) << "F block d(" << kBlockNames[br] << ")/d(" << kBlockNames[bc] << ")";
@@ -421,11 +425,11 @@ TEST(Jacobians, RollPitch)
 		Hn.block<2, 3>(0, kPos).setZero();
 		worst.add(m.H, Hn);
 	}
-	const char *rows[] = {"roll", "pitch"};
+	// Two rows are one block of three in the table.
+	const char *rows[] = {"r+p"};
 	worst.print("Roll/pitch H", rows);
-	for (int r = 0; r < 2; r++)
-		for (int bc = 0; bc < kBlocks; bc++)
-			EXPECT_LT(worst.e[r][bc], kTolH) << rows[r] << " d/d(" << kBlockNames[bc] << ")";
+	for (int bc = 0; bc < kBlocks; bc++)
+		EXPECT_LT(worst.e[0][bc], kTolH) << "roll/pitch d/d(" << kBlockNames[bc] << ")";
 }
 
 TEST(Jacobians, WaterVelocity)
@@ -507,4 +511,88 @@ TEST(Jacobians, CorrectionUndoesTheError)
 	// sign leaves 2 |d|. The rest is exact but for ECEF rounding.
 	EXPECT_LT(worst_att, 1e-5);
 	EXPECT_LT(worst_rest, 1e-8);
+}
+
+TEST(Jacobians, CameraMark)
+{
+	// A charted mark's ray in the camera: attitude (about the IMU, with the
+	// camera's lever arm), position and the camera's mounting.
+	std::mt19937 rng(41);
+	auto u = [&rng](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+	WorstPerBlock<2> worst;
+	for (int n = 0; n < kCases; n++) {
+		const Case c = randomCase(rng);
+		const Eigen::Matrix3d R_i_s = c.R_i_b * rotationShipFromBody().transpose();
+		const Eigen::Vector3d l_i_ic = c.l_i_sa;
+		const Eigen::Matrix3d R_e_c = c.x.R_e_i * R_i_s * c.x.R_s_c;
+		const Eigen::Vector3d p_cam = c.x.p_e_ei_m + c.x.R_e_i * l_i_ic;
+		const double range = u(100, 3000);
+		const Eigen::Vector3d mark = p_cam + R_e_c * Eigen::Vector3d(u(-0.6, 0.6), u(-0.4, 0.4), 1).normalized() * range;
+		Eigen::Vector3d p_c;
+		const MeasurementModel<2> m = cameraMarkModel(c.x, R_i_s, l_i_ic, mark, &p_c);
+		ASSERT_GT(p_c.z(), 0) << "case " << n;
+		EXPECT_NEAR((Eigen::Vector2d(p_c.x() / p_c.z(), p_c.y() / p_c.z()) - m.h).norm(), 0, 1e-12);
+		// A ray is far from linear in metres at 100 m: small steps.
+		StateVector h = steps();
+		h.segment<3>(kAtt).setConstant(1e-5);
+		h.segment<3>(kPos).setConstant(1e-2);
+		h.segment<3>(kMnt).setConstant(1e-5);
+		const Eigen::Matrix<double, 2, kStates> Hn = numericH<2>(
+			c, [&](const NavState &x, const Eigen::Vector3d &, const Eigen::Vector2d &) {
+				Eigen::Vector3d q;
+				return cameraMarkModel(x, R_i_s, l_i_ic, mark, &q).h;
+			}, false, h);
+		// Scale by the range: a metre of position is 1 / range of ray.
+		worst.add(m.H * range, Hn * range);
+		EXPECT_GT((m.H.block<2, 3>(0, kMnt).norm()), 0.5) << "the mounting turns the ray";
+	}
+	const char *rows[] = {"ray"};
+	worst.print("Camera mark H (x range)", rows);
+	for (int bc = 0; bc < kBlocks; bc++)
+		EXPECT_LT(worst.e[0][bc], 1e-5) << "d(ray)/d(" << kBlockNames[bc] << ")";
+	// A mark behind the camera has no model.
+	const Case c = randomCase(rng);
+	const Eigen::Matrix3d R_i_s = c.R_i_b * rotationShipFromBody().transpose();
+	const Eigen::Vector3d behind = c.x.p_e_ei_m - c.x.R_e_i * R_i_s * c.x.R_s_c * Eigen::Vector3d(0, 0, 500);
+	Eigen::Vector3d p_c;
+	const MeasurementModel<2> m = cameraMarkModel(c.x, R_i_s, Eigen::Vector3d::Zero(), behind, &p_c);
+	EXPECT_LT(p_c.z(), 0);
+	EXPECT_EQ(m.H.norm(), 0.0);
+}
+
+TEST(Jacobians, Horizon)
+{
+	// The local down in camera axes as the horizon detector's roll and
+	// pitch: attitude and mounting; the level's turn with position (1 / R
+	// per metre) left out as for the motion sensor.
+	std::mt19937 rng(43);
+	WorstPerBlock<2> worst;
+	int n_used = 0;
+	for (int n = 0; n < 4 * kCases && n_used < kCases; n++) {
+		Case c = randomCase(rng);
+		const Eigen::Matrix3d R_i_s = c.R_i_b * rotationShipFromBody().transpose();
+		// A camera near level (the horizon in view): the forward-looking
+		// mount turned by up to 20 degrees.
+		c.x.R_s_c = expRotation(Eigen::Vector3d::Random() * deg2rad(20.0)) * rotationCameraFromShipForwardLooking().transpose();
+		const Eigen::Matrix3d R_e_s = c.x.R_e_i * R_i_s;
+		const Geodetic g = ecefToGeodetic(c.x.p_e_ei_m);
+		const Eigen::Vector3d d = (R_e_s * c.x.R_s_c).transpose() * rotationEcefFromNed(g.lat_deg, g.lon_deg).col(2);
+		if (d.y() < 0.5)
+			continue; // a random ship attitude rolled the camera over
+		n_used++;
+		const MeasurementModel<2> m = horizonModel(c.x, R_i_s);
+		EXPECT_NEAR(m.h(1), std::asin(d.z()), 1e-12);
+		Eigen::Matrix<double, 2, kStates> Hn = numericH<2>(
+			c, [&](const NavState &x, const Eigen::Vector3d &, const Eigen::Vector2d &) { return horizonModel(x, R_i_s).h; },
+			true);
+		EXPECT_EQ((m.H.block<2, 3>(0, kPos).norm()), 0.0);
+		EXPECT_LT((Hn.block<2, 3>(0, kPos).norm()), 2.0 / 6.3e6) << "case " << n;
+		Hn.block<2, 3>(0, kPos).setZero();
+		worst.add(m.H, Hn);
+	}
+	EXPECT_EQ(n_used, kCases);
+	const char *rows[] = {"r+p"}; // one block of rows: roll and pitch
+	worst.print("Horizon H", rows);
+	for (int bc = 0; bc < kBlocks; bc++)
+		EXPECT_LT(worst.e[0][bc], kTolH) << "roll/pitch d/d(" << kBlockNames[bc] << ")";
 }

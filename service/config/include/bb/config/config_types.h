@@ -298,6 +298,19 @@ struct FusionAttitude {
 	double timeout_s{};
 };
 
+// The camera as a sensor of the filter (docs/FUSION.md, "The camera as a
+// sensor"): what vision associated updates attitude, position and the
+// camera's mounting.
+struct FusionCamera {
+	FusionCamera();
+	bool enabled{};
+	double mount_sigma_deg{};
+	double mount_rw_deg_rth{};
+	double gate_sigma{};
+	double mark_interval_s{};
+	double horizon_interval_s{};
+};
+
 struct FusionConfig {
 	FusionConfig();
 	int delay_horizon_ms{};
@@ -308,6 +321,7 @@ struct FusionConfig {
 	FusionHeading heading;
 	FusionWater water;
 	FusionAttitude attitude;
+	FusionCamera camera;
 };
 
 // A charted aid to navigation (buoy, beacon) drawn by the overlays.
@@ -345,6 +359,19 @@ struct ChartSource {
 	std::string path; // as written; relative paths are from the config file's folder (resolveConfigPath())
 };
 
+// Vision on the camera's frames (docs/VISION.md): the horizon and the marks,
+// associated with the charted aids; what it finds snaps the symbols and,
+// with fusion.camera, updates the filter.
+struct VisionConfig {
+	VisionConfig();
+	bool enabled{};
+	int every_n_frames{};
+	bool snap_symbols{};
+	double mark_position_sigma_m{};
+	double mark_height_sigma_m{};
+	double gate_sigma{};
+};
+
 struct Config {
 	Config();
 	int version{};
@@ -352,6 +379,7 @@ struct Config {
 	InstallationConfig installation;
 	FusionConfig fusion;
 	OverlaysConfig overlays;
+	VisionConfig vision;
 	OutputsConfig outputs;
 	std::vector<ChartedAid> charted_aids;
 	// The planned route (RTZ or GPX), as written: relative to the

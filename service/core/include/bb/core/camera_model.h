@@ -32,6 +32,11 @@ public:
 	bool project(const Eigen::Vector3d &p_c, Eigen::Vector2d *uv_px, double min_z_m = 0.1) const;
 	// The same for a normalised image point (x/z, y/z).
 	bool projectNormalized(const Eigen::Vector2d &xy, Eigen::Vector2d *uv_px) const;
+	// The normalised image point (x/z, y/z) of a pixel: the inverse of
+	// projectNormalized() by Newton's method on the distortion (exact to
+	// 1e-9 px where the distortion is valid). False when it does not
+	// converge or lands outside the valid field.
+	bool undistort(const Eigen::Vector2d &uv_px, Eigen::Vector2d *xy) const;
 	// Inside the image, with a margin (pixels; negative shrinks).
 	bool inImage(const Eigen::Vector2d &uv_px, double margin_px = 0) const;
 

@@ -12,9 +12,11 @@
 #include <bb/core/geodesy.h>
 #include <bb/fusion/fusion.h>
 #include <bb/log/mcap_format.h>
+#include <bb/pipeline/vision_input.h>
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -35,8 +37,23 @@ struct FusionErrorSample {
 	double sig_n_m = 0, sig_e_m = 0, sig_d_m = 0;
 	double nees_att = 0, nees_pos = 0;
 	double pix_2km = 0;                   // registration error of a point 2 km ahead
+	// The camera's mounting as the filter has it against the simulator's
+	// (rotation vector of R_est R_true^T, ship axes x, y, z) and its sigma.
+	double err_mount_deg[3] = {0, 0, 0};
+	double sig_mount_deg[3] = {0, 0, 0};
 	int mode = 0;
 	uint32_t reasons = 0;
+};
+
+// The dissertation's idealised camera (§7.3.2): detections and the horizon
+// from the simulator's truth with noise, instead of the detectors on
+// rendered frames, so that the filter's use of them is measured alone and
+// fast (no frames needed).
+struct OracleVision {
+	bool enabled = false;
+	double sigma_px = 0.5;          // of each detection's centre
+	double horizon_sigma_deg = 0.05; // of the horizon's roll and pitch
+	uint64_t seed = 1;
 };
 
 // The registration error of one charted object in one frame.
@@ -63,6 +80,9 @@ public:
 	// scenario (bb.sim.scenario metadata) gives the world origin. Without
 	// a scenario there is nothing to compare with (hasTruth() false).
 	TruthEvaluator(const Config &cfg, const std::string &scenario_yaml);
+	// With an oracle: each frame's truth becomes a VisionResult for @sink
+	// (the pipeline's visionInput()).
+	void setOracle(const OracleVision &o, std::function<void(const pipeline::VisionResult &)> sink);
 	// A message of the recording, with the filter as it stands when the
 	// message is read (file order = the order the box would have seen).
 	void onMessage(const mcap::Message &m, const mcap::Reader &reader, const fusion::Fusion &f);
@@ -90,12 +110,21 @@ private:
 	Eigen::Vector3d p_e_ec_true_ = Eigen::Vector3d::Zero();
 	fusion::PoseEstimate cam_est_;
 	double sea_h_est_ = 0;     // the estimated sea surface, as the pipeline computes it
+	Eigen::Matrix3d R_s_c_true_ = Eigen::Matrix3d::Identity(); // the simulated camera's mounting
+	bool have_mount_truth_ = false;
+	OracleVision oracle_;
+	std::function<void(const pipeline::VisionResult &)> oracle_sink_;
+	uint64_t oracle_rng_ = 0;
+	double oracleNormal();
+	pipeline::VisionResult oracle_frame_;
 };
 
 // Replays a recording through the Pipeline (no renderer) and evaluates it:
 // what `replay --report` and the fusion tests run. Returns 0, or -errno
 // with *why (no usable configuration, a read error).
-int evaluateRecording(mcap::Reader &reader, FusionReplayResult *out, std::string *why);
+int evaluateRecording(mcap::Reader &reader, FusionReplayResult *out, std::string *why,
+		      const OracleVision &oracle = OracleVision{},
+		      const std::function<void(Config &)> &adjust_config = {});
 
 // Summary statistics of a series, for the report and the tests.
 struct ErrorStats {

@@ -10,7 +10,8 @@
 //   9-11  dba    accelerometer bias, chip axes
 //  12-14  dbg    gyro bias, chip axes
 //  15-17  dbn    GNSS position error, ECEF
-//  18-19  dc     water current, north and east (local level), m/s
+//  18-20  dm     camera mounting, ship axes: R_s_c(estimate) = (I + [dm x]) R_s_c(true)
+//  21-22  dc     water current, north and east (local level), m/s
 // The GNSS error states are ours: a receiver's position error is correlated over
 // tens of seconds (multipath, ionosphere, the receiver's own filter). A
 // filter that takes each fix as independent averages the fixes and reports a
@@ -18,7 +19,9 @@
 // the reported covariance stays honest (docs/FUSION.md, NEES). The current
 // is what a speed log's water speed needs to become a velocity over ground
 // (a random walk; without a speed log nothing observes it and it only keeps
-// its variance, coupled to nothing).
+// its variance, coupled to nothing). The camera's mounting is the
+// installation's R_s_c, refined by what the camera sees (camera_update.cpp):
+// without camera aiding its variance is zero and nothing changes it.
 //
 // Discrete propagation is first order, Phi = I + F dt, written out by blocks
 // because F is sparse (about 2,500 multiply-adds instead of 12,000 for a
@@ -31,8 +34,8 @@
 
 namespace bb::fusion {
 
-constexpr int kStates = 20;
-constexpr int kAtt = 0, kVel = 3, kPos = 6, kBa = 9, kBg = 12, kGnssErr = 15, kCur = 18;
+constexpr int kStates = 23;
+constexpr int kAtt = 0, kVel = 3, kPos = 6, kBa = 9, kBg = 12, kGnssErr = 15, kMnt = 18, kCur = 21;
 
 using StateVector = Eigen::Matrix<double, kStates, 1>;
 using Covariance = Eigen::Matrix<double, kStates, kStates>;
@@ -47,6 +50,7 @@ struct ProcessNoise {
 	double gnss_error_vertical_sigma_m = 0;
 	double gnss_error_correlation_s = 60;
 	double current_rw_m_s_rts = 0;      // random walk of the water current, per horizontal axis
+	double mount_rw_rad_rts = 0;        // random walk of the camera's mounting, per axis (a bracket that settles)
 };
 
 class ErrorStateFilter
@@ -72,7 +76,7 @@ public:
 Eigen::Matrix3d gnssErrorCovariance(const Eigen::Vector3d &p_e_m, double sigma_h_m, double sigma_v_m);
 
 // Feed an estimated error back into the nominal state (closed loop, C.92-C.95
-// with the bias and GNSS-error states); the GNSS error and current
+// with the bias, GNSS-error and mounting states); the GNSS error and current
 // estimates are the caller's and are corrected in place.
 void applyCorrection(NavState &s, Eigen::Vector3d &gnss_error_e_m, Eigen::Vector2d &current_ne_m_s,
 		     const StateVector &dx);

@@ -61,10 +61,32 @@ struct SensorCounters {
 	uint64_t received = 0, fused = 0, rejected = 0, late = 0, invalid = 0, frozen = 0;
 };
 
+// A charted mark the camera sees (vision associated a detection with it):
+// where the chart has it and where the camera saw it, as undistorted
+// normalised image coordinates (x / z, y / z of the ray in camera axes),
+// with the 1-sigma of each (radians of ray: the detector's pixel sigma over
+// the focal length and the chart's position sigma over the range; the
+// vertical one also the mark's height, which a chart knows worse).
+struct CameraMark {
+	uint64_t t_ns = 0;       // exposure midpoint of the frame
+	uint32_t id = 0;         // the target's, for the counters and logs
+	Eigen::Vector3d p_e_mark_m = Eigen::Vector3d::Zero();
+	double x_n = 0, y_n = 0;
+	double sigma_x_rad = 0, sigma_y_rad = 0;
+};
+
+// The sea horizon the camera sees: the local down in camera axes as roll =
+// atan2(-d_x, d_y) and pitch = asin(d_z) (bb/vision/horizon.h), 1-sigma each.
+struct CameraHorizon {
+	uint64_t t_ns = 0;
+	double roll_rad = 0, pitch_rad = 0;
+	double sigma_roll_rad = 0, sigma_pitch_rad = 0;
+};
+
 struct FusionStatus {
 	FusionMode mode = FusionMode::kInitialising;
 	uint32_t reasons = kReasonAligning;
-	SensorCounters imu, gnss, heading, water, rot, attitude;
+	SensorCounters imu, gnss, heading, water, rot, attitude, camera_marks, horizon;
 	uint64_t imu_gaps = 0, gnss_resets = 0;
 	uint64_t attitude_skipped = 0; // readings between two fused ones (fusion.attitude.interval_s)
 	uint64_t gnss_suspect_events = 0; // fixes the inertial coast could not explain (gnss_consistency.cpp)
@@ -85,6 +107,14 @@ public:
 	// Roll and pitch from the ship's motion sensor (MRU, INS): aiding with
 	// an IMU, the tilt itself without one.
 	void addAttitude(const bb_attitude &a);
+	// What the camera sees (camera_update.cpp): only with camera aiding
+	// (FusionParams::camera.enabled), else counted as invalid.
+	void addCameraMark(const CameraMark &m);
+	void addHorizon(const CameraHorizon &h);
+	// The camera's mounting as the filter has it now, and its 1-sigma per
+	// ship axis (rad).
+	const Eigen::Matrix3d &mountR_s_c() const { return x_.R_s_c; }
+	Eigen::Vector3d mountSigma_rad() const;
 	// Let time pass without an IMU sample (IMU-less boxes, timeouts): the
 	// caller's notion of "now" from any sample it received.
 	void advanceTo(uint64_t t_ns);
@@ -113,17 +143,20 @@ private:
 	//   heading_update.cpp true and magnetic headings, their update
 	//   water_update.cpp   speed through water and the current
 	//   attitude_update.cpp roll and pitch from a motion sensor
+	//   camera_update.cpp  charted marks and the horizon the camera sees, the mounting
 	//   gnss_consistency.cpp the fixes against free-inertial coasts (spoofing)
 	//   imu_less.cpp       the estimate without an IMU
 	//   pose.cpp           poseAt(): the history, or the prediction ahead
 	//   status.cpp         mode and reasons
 	struct Pending {
-		enum Kind { kGnss, kHeading, kWater, kRot, kAttitude } kind;
+		enum Kind { kGnss, kHeading, kWater, kRot, kAttitude, kMark, kHorizon } kind;
 		bb_gnss_fix gnss;
 		bb_heading heading;
 		bb_water_speed water;
 		bb_rate_of_turn rot;
 		bb_attitude attitude;
+		CameraMark mark;
+		CameraHorizon horizon;
 	};
 
 	// delay_queue.cpp
@@ -150,6 +183,9 @@ private:
 	void fuseRateOfTurn(const bb_rate_of_turn &r);
 	// attitude_update.cpp
 	void fuseAttitude(const bb_attitude &a);
+	// camera_update.cpp
+	void fuseCameraMark(const CameraMark &m);
+	void fuseHorizon(const CameraHorizon &h);
 	double attitudeSigma(const bb_attitude &a, double sensor_sigma_rad) const;
 	bool trueHeading(const bb_heading &h, double *psi_rad) const;
 	// gnss_consistency.cpp
@@ -256,6 +292,8 @@ private:
 	};
 	std::deque<TiltReading> il_tilt_[2];
 	uint64_t last_attitude_queued_ns_ = 0;
+	uint64_t last_mark_frame_ns_ = 0, last_horizon_ns_ = 0;
+	bool aligned_once_ = false; // the mounting's estimate is kept from then on
 	std::deque<Coast> coasts_;               // oldest first
 	uint64_t gnss_suspect_since_ns_ = 0, gnss_agree_since_ns_ = 0;
 };

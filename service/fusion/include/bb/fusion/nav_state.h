@@ -28,6 +28,9 @@ struct NavState {
 	Eigen::Vector3d p_e_ei_m = Eigen::Vector3d::Zero();
 	Eigen::Vector3d b_a_m_s2 = Eigen::Vector3d::Zero();  // estimated accelerometer bias, chip axes
 	Eigen::Vector3d b_g_rad_s = Eigen::Vector3d::Zero(); // estimated gyro bias, chip axes
+	// The camera's mounting as estimated: camera axes into ship axes (the
+	// installation's until the camera aids the filter, error_state.h).
+	Eigen::Matrix3d R_s_c = Eigen::Matrix3d::Identity();
 };
 
 // Bias-corrected IMU quantities over one interval, for the error model.

@@ -16,6 +16,21 @@
 
 namespace bb::fusion {
 
+// Camera aiding (camera_update.cpp, docs/FUSION.md "The camera as a
+// sensor"): the horizon's roll and pitch and the bearings of charted marks
+// the vision module associated, as measurements with gates, and the
+// camera's mounting as three more states.
+struct CameraAidingParams {
+	bool enabled = false;
+	double mount_sigma_rad = 0.035;     // the installer's calibration, 1-sigma per axis (2 degrees)
+	double mount_rw_rad_rts = 1e-6;     // how the bracket settles (random walk)
+	double gate_sigma = 4.0;
+	double mark_interval_s = 0.5;       // at most one frame's marks per interval: a detector's errors last frames
+	double horizon_interval_s = 0.5;    // the same for the horizon (waves)
+	double horizon_sigma_floor_rad = 0.0005;
+	double mark_sigma_floor_rad = 0.0003;
+};
+
 struct FusionParams {
 	// Installation (frame s: forward-left-up, from the aft perpendicular at the keel).
 	Eigen::Matrix3d R_s_imu = Eigen::Matrix3d::Identity();
@@ -77,6 +92,7 @@ struct FusionParams {
 	double attitude_interval_s = 1.0;       // with an IMU: at most one reading fused per interval
 	double attitude_correlation_s = 60.0;   // how long the sensor's error lasts
 	double attitude_timeout_s = 0.5;        // without an IMU: how long a reading stands for roll and pitch
+	CameraAidingParams camera;
 };
 
 // Deviation for a magnetic sensor heading: linear interpolation in a table

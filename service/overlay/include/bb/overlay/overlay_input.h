@@ -47,6 +47,11 @@ struct OverlayTarget {
 	bool virtual_aid = false;     // no physical mark there: a diamond, never the box of a mark
 	bool off_position = false;    // the aid reports itself off position: symbol and flag in the caution colour
 	double ais_offset_m = NAN;    // a charted aid whose AIS position is beyond the match radius: how far; else NAN
+	// Charted aids the camera sees in this frame (vision associated a
+	// detection): the symbol goes where it was seen, not where the pose
+	// projects the chart's position (docs/VISION.md).
+	bool seen = false;
+	double seen_u_px = 0, seen_v_px = 0;
 };
 
 struct OwnShipState {

@@ -18,6 +18,7 @@
 #include <bb/ingest/input_layer.h>
 #include <bb/ingest/raw_input.h>
 #include <bb/overlay/composer.h>
+#include <bb/pipeline/vision_input.h>
 
 #include <cmath>
 #include <cstdint>
@@ -94,6 +95,18 @@ public:
 	// A live camera frame (any fourcc FrameDecoder handles): decode, pose
 	// at its time, compose, render, hand to the sinks. Returns 0 or -errno.
 	int frame(const capture::Frame &f);
+	// Vision on the frames (vision_input.h): from the next frame on, every
+	// config's vision.every_n_frames-th decoded frame goes through @stage
+	// and then visionInput().
+	void setVision(std::unique_ptr<VisionStage> stage);
+	// What vision found in a frame (a VisionStage's, or an oracle's in the
+	// evaluation): the horizon to the filter, the detections associated
+	// with the charted aids the pose predicts in view (gated in pixels,
+	// colour-compatible, ambiguous pairs left), each associated one to
+	// the filter and, with vision.snap_symbols, its symbol drawn where it
+	// was seen in the frame of v.t_ns. Returns 0 (nothing here fails).
+	int visionInput(const VisionResult &v);
+	const VisionStats &visionStats() const { return vision_st_; }
 	// A frame without pixels (no camera): the overlay on a blank
 	// background at time t, at the installation's image size.
 	int blankFrame(uint64_t t_ns);
@@ -141,6 +154,7 @@ public:
 
 private:
 	int renderAndEmit(const uint8_t *rgb, int w, int h, uint64_t t_ns);
+	void runVision(const uint8_t *rgb, int w, int h, uint64_t t_ns);
 	overlay::FrameInput frameInput(uint64_t t_ns);
 	void routeInput(overlay::FrameInput *in);
 	void ecdisSentence(const bb_nmea_message &m, uint64_t t_ns);
@@ -185,6 +199,13 @@ private:
 	// The charts' copy, its index and the camera (chart_view.h).
 	struct ChartView;
 	std::unique_ptr<ChartView> chart_view_;
+	// Vision: the stage, its counters, and the symbols it snapped in the
+	// frame of snap_t_ns_ (target id -> pixel).
+	std::unique_ptr<VisionStage> vision_;
+	VisionStats vision_st_;
+	uint64_t vision_frame_n_ = 0;
+	uint64_t snap_t_ns_ = 0;
+	std::map<uint32_t, std::pair<double, double>> snaps_;
 };
 
 // The composer's settings from the configuration's `overlays` and ship.

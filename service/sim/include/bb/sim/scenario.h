@@ -106,6 +106,10 @@ struct CameraSpec {
 	int jpeg_quality = 85;
 	double exposure_ms = 5;
 	double latency_ms = 30;           // exposure start -> buffer dequeued
+	// The installation's record of the mounting is off by this (roll, pitch,
+	// yaw about the ship's x, y, z axes): the recording's bb.config carries
+	// R_s_c turned by it, the camera itself looks along R_s_c.
+	std::array<double, 3> config_error_deg{0, 0, 0};
 };
 
 struct TimeWindow {
