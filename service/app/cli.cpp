@@ -22,6 +22,7 @@ const Command *commands()
 		{"ais-decode", "decode AIVDM/AIVDO messages to JSON Lines", cmdAisDecode},
 		{"route-info", "print a route file's (RTZ, GPX) waypoints, legs and wheel-over points", cmdRouteInfo},
 		{"chart-info", "print what the loader reads from S-57 ENC cells", cmdChartInfo},
+		{"calibrate", "calibrate the camera: intrinsics from chessboard views, mounting from ship points", cmdCalibrate},
 		{"frames", "write a recording's camera frames as JPEG files", cmdFrames},
 		{"sim", "simulate a voyage into a recording with ground truth", cmdSim},
 		{"check-scenario", "validate a simulator scenario", cmdCheckScenario},

@@ -33,6 +33,7 @@ int cmdNmeaDecode(int argc, char **argv);
 int cmdAisDecode(int argc, char **argv);
 int cmdRouteInfo(int argc, char **argv);
 int cmdChartInfo(int argc, char **argv);
+int cmdCalibrate(int argc, char **argv);
 
 // Exit codes, sysexits-like but few: 0 ok, 1 runtime failure, 2 bad usage
 // or bad input file (config, scenario, recording).

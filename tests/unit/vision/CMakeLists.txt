@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: MIT
+# Camera calibration (bb_vision_calib) and `bridgebox calibrate`: input
+# set (tests/unit/CMakeLists.txt), they read outside files (images, YAML,
+# points). calibrate_cli runs the box program (under QEMU when cross-built)
+# on OpenCV's sample chessboards from Debian's opencv-doc.
+bb_add_gtest(vision_calib_intrinsics SOURCES test_calib_intrinsics.cpp LIBS bb_vision_calib)
+bb_add_gtest(vision_calib_extrinsics SOURCES test_calib_extrinsics.cpp LIBS bb_vision_calib)
+bb_add_gtest(vision_yaml_patch SOURCES test_yaml_patch.cpp LIBS bb_vision_calib)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+bb_add_gtest(vision_calibrate_cli SOURCES test_calibrate_cli.cpp LIBS bb_vision_calib bb_config ${OpenCV_LIBS})
+target_compile_definitions(vision_calibrate_cli PRIVATE
+  BB_BRIDGEBOX_BIN="$<TARGET_FILE:bridgebox-box>" BB_EMULATOR="${BB_EMULATOR_STR}")
+add_dependencies(vision_calibrate_cli bridgebox-box)
