@@ -7,7 +7,7 @@ bb_add_gtest(vision_calib_intrinsics SOURCES test_calib_intrinsics.cpp LIBS bb_v
 bb_add_gtest(vision_calib_extrinsics SOURCES test_calib_extrinsics.cpp LIBS bb_vision_calib)
 bb_add_gtest(vision_yaml_patch SOURCES test_yaml_patch.cpp LIBS bb_vision_calib)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
-bb_add_gtest(vision_calibrate_cli SOURCES test_calibrate_cli.cpp LIBS bb_vision_calib bb_config ${OpenCV_LIBS})
+bb_add_gtest(vision_calibrate_cli SOURCES test_calibrate_cli.cpp LIBS bb_vision_calib bb_config bb_log bb_capture ${OpenCV_LIBS})
 target_compile_definitions(vision_calibrate_cli PRIVATE
   BB_BRIDGEBOX_BIN="$<TARGET_FILE:bridgebox-box>" BB_EMULATOR="${BB_EMULATOR_STR}")
 add_dependencies(vision_calibrate_cli bridgebox-box)

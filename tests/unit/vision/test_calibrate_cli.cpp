@@ -4,7 +4,10 @@
 // keeps, and refusals that leave the installation file untouched.
 #include "synth_views.h"
 
+#include <bb/capture/frame_codec.h>
 #include <bb/config/config.h>
+#include <bb/log/channels.h>
+#include <bb/log/mcap_writer.h>
 
 #include <opencv2/core/persistence.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -211,6 +214,61 @@ TEST(CalibrateCli, RefusalsLeaveTheFileUntouched)
 	EXPECT_EQ(runBridgebox(s, "calibrate intrinsics --board 9x6 --square-m -1 x.png").status, 2);
 	EXPECT_EQ(runBridgebox(s, "calibrate intrinsics --board 9x6 --square-m 0.03").status, 2);
 	EXPECT_EQ(runBridgebox(s, "calibrate").status, 2);
+}
+
+TEST(CalibrateCli, FramesOfARecording)
+{
+	// The covering views as MJPG frames of a recording's camera (as a
+	// camera that sends JPEG records them), plus two frames without a
+	// board; --every 1 takes all of them.
+	Scratch s;
+	const std::string rec_path = s / "calib.mcap";
+	{
+		mcap::Writer w;
+		ASSERT_EQ(w.open(rec_path, mcap::WriterOptions()), 0);
+		const int ch = w.addChannel(rec::cameraTopic("bow"), rec::kFrameEncoding, 0, {{"input", "bow"}});
+		ASSERT_GT(ch, 0);
+		capture::FrameEncoder enc;
+		std::vector<cv::Mat> views;
+		for (const BoardPose &p : coveringPoses())
+			views.push_back(drawPose(SynthCamera(), p));
+		views.push_back(cv::Mat(views[0].size(), CV_8UC1, cv::Scalar(128)));
+		for (size_t i = 0; i < views.size(); i++) {
+			std::vector<uint8_t> jpeg, msg;
+			ASSERT_TRUE(cv::imencode(".jpg", views[i], jpeg, {cv::IMWRITE_JPEG_QUALITY, 95}));
+			capture::Frame f{};
+			f.frame.hdr.t_meas_ns = 1000000000ull * (i + 1);
+			f.frame.width = uint32_t(views[i].cols);
+			f.frame.height = uint32_t(views[i].rows);
+			f.frame.fourcc = BB_CAMERA_FOURCC_MJPG;
+			f.frame.sequence = uint32_t(i);
+			f.frame.hdr.seq = uint32_t(i);
+			f.frame.bytes = uint32_t(jpeg.size());
+			f.frame.dmabuf_fd = -1;
+			f.frame.cpu = jpeg.data();
+			ASSERT_EQ(enc.encode(f, &msg), 0);
+			ASSERT_EQ(w.write(uint16_t(ch), f.frame.hdr.t_meas_ns, f.frame.hdr.t_meas_ns, msg.data(), msg.size()), 0);
+		}
+		ASSERT_EQ(w.close(), 0);
+	}
+	const std::string yaml = s / "bridgebox.yaml";
+	CliRun r = runBridgebox(s, "calibrate intrinsics --board 9x6 --square-m 0.03 --out " + yaml + " --recording " +
+					   rec_path);
+	ASSERT_EQ(r.status, 0) << r.out << r.err;
+	EXPECT_NE(r.out.find("11 images"), std::string::npos) << r.out;
+	EXPECT_NE(r.out.find("frame 0 (/camera/bow/frames): board found"), std::string::npos) << r.out;
+	EXPECT_NE(r.out.find("frame 10 (/camera/bow/frames): no board: blurred"), std::string::npos) << r.out;
+	const std::vector<double> k = numbersAfter(r.lastLines(3)[0], "fx fy cx cy: ");
+	ASSERT_EQ(k.size(), 4u);
+	EXPECT_NEAR(k[0], 600, 3);
+	EXPECT_NEAR(k[2], 320, 3);
+	// Every 4th frame: 0, 4, 8 - three views, refused for coverage or not,
+	// but only those three are read.
+	r = runBridgebox(s, "calibrate intrinsics --board 9x6 --square-m 0.03 --recording " + rec_path + " --every 4");
+	EXPECT_NE(r.out.find("3 images"), std::string::npos) << r.out;
+	EXPECT_EQ(runBridgebox(s, "calibrate intrinsics --board 9x6 --square-m 0.03 --recording " + (s / "none.mcap"))
+			  .status,
+		  2);
 }
 
 // Container blocks ahead of a camera 1 deg to port and 5 deg down, with
