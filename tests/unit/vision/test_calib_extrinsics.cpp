@@ -279,8 +279,9 @@ TEST(CalibExtrinsics, PointsFile)
 	// Garbage never crashes.
 	std::string junk;
 	std::mt19937 rng(1);
+	static const char kChars[] = "a,b,1.-e\n#\0\xff\r";
 	for (int i = 0; i < 20000; i++)
-		junk += "a,b,1.-e\n#\0\xff\r"[rng() % 16];
+		junk += kChars[rng() % (sizeof kChars - 1)];
 	parsePointsCsv(junk, "junk", &g, &e);
 }
 
