@@ -79,7 +79,7 @@ TEST(ConfigErrors, UnknownKeySuggestsTheNearestKnownKey)
 			  {8, 5, "sensors.imu.enabeld", "unknown key (did you mean 'enabled'?)"},
 			  {9, 1, "overlay", "unknown key (did you mean 'overlays'?)"},
 			  {11, 1, "frobnicate",
-			   "unknown key (known keys here: version, sensors, installation, fusion, overlays, outputs, charted_aids, route, charts)"}});
+			   "unknown key (known keys here: version, sensors, installation, fusion, overlays, vision, outputs, charted_aids, route, charts)"}});
 }
 
 TEST(ConfigErrors, WrongTypeOfEveryKind)
