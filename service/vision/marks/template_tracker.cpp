@@ -3,6 +3,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 
@@ -12,7 +13,7 @@ namespace {
 
 bool paramsValid(const TrackerParams &p)
 {
-	return p.search_margin > 0 && p.min_margin_px >= 1 && p.min_score > -1 && p.min_score < 1 && p.lost_after >= 1 &&
+	return p.search_margin > 0 && p.min_margin_px >= 1 && p.max_margin_px >= p.min_margin_px && p.grabcut_max_px >= 64 && p.min_score > -1 && p.min_score < 1 && p.lost_after >= 1 &&
 	       p.grabcut_every >= 1 && p.grabcut_iterations >= 1 && p.grabcut_margin > 0 && p.fifo_len >= 2 &&
 	       p.max_count_cv > 0 && p.max_offset_std_px > 0 && p.min_foreground >= 0 && p.min_foreground <= 1;
 }
@@ -73,8 +74,8 @@ int TemplateTracker::update(const uint8_t *rgb, int width_px, int height_px, con
 	const cv::Mat img(height_px, width_px, CV_8UC3, const_cast<uint8_t *>(rgb));
 	const float cu = predicted_uv ? predicted_uv[0] : u_, cv_ = predicted_uv ? predicted_uv[1] : v_;
 	const int tw = templ_.cols, th = templ_.rows;
-	const int mx = std::max(p_.min_margin_px, (int)std::lround(p_.search_margin * tw));
-	const int my = std::max(p_.min_margin_px, (int)std::lround(p_.search_margin * th));
+	const int mx = std::clamp((int)std::lround(p_.search_margin * tw), p_.min_margin_px, p_.max_margin_px);
+	const int my = std::clamp((int)std::lround(p_.search_margin * th), p_.min_margin_px, p_.max_margin_px);
 	const cv::Rect frame(0, 0, width_px, height_px);
 	const cv::Rect win = cv::Rect((int)std::lround(cu - 0.5f * (tw - 1)) - mx, (int)std::lround(cv_ - 0.5f * (th - 1)) - my,
 				      tw + 2 * mx, th + 2 * my) &
@@ -110,24 +111,36 @@ int TemplateTracker::update(const uint8_t *rgb, int width_px, int height_px, con
 	const int gx = std::max(2, (int)std::lround(p_.grabcut_margin * tw)),
 		  gy = std::max(2, (int)std::lround(p_.grabcut_margin * th));
 	const cv::Rect roi = cv::Rect(step->box_px.x - gx, step->box_px.y - gy, tw + 2 * gx, th + 2 * gy) & frame;
-	cv::Mat mask(roi.size(), CV_8UC1, cv::Scalar(cv::GC_BGD));
-	const cv::Rect inner = (step->box_px & roi) - roi.tl();
-	mask(inner).setTo(cv::GC_PR_FGD);
+	const cv::Rect inner = step->box_px & roi;
 	if (inner.area() == 0 || inner.area() == roi.area())
 		return 0;
+	// Shrunk when big: GrabCut's cost grows with the pixels, its answer
+	// (a count and a centroid) does not need them all.
+	const double f = std::min(1.0, std::sqrt((double)p_.grabcut_max_px / roi.area()));
+	cv::Mat patch = img(roi);
+	if (f < 1)
+		cv::resize(img(roi), patch, cv::Size(), f, f, cv::INTER_AREA);
+	cv::Mat mask(patch.size(), CV_8UC1, cv::Scalar(cv::GC_BGD));
+	const cv::Rect in_f = cv::Rect((int)std::floor((inner.x - roi.x) * f), (int)std::floor((inner.y - roi.y) * f),
+				       (int)std::ceil(inner.width * f), (int)std::ceil(inner.height * f)) &
+			      cv::Rect(0, 0, patch.cols, patch.rows);
+	mask(in_f).setTo(cv::GC_PR_FGD);
 	cv::Mat bgd, fgd;
-	cv::grabCut(img(roi), mask, cv::Rect(), bgd, fgd, p_.grabcut_iterations, cv::GC_INIT_WITH_MASK);
+	cv::grabCut(patch, mask, cv::Rect(), bgd, fgd, p_.grabcut_iterations, cv::GC_INIT_WITH_MASK);
 	step->grabcut_ran = true;
-	double n = 0, su = 0, sv = 0;
+	double nf = 0, su = 0, sv = 0; // in the shrunk patch
 	for (int y = 0; y < mask.rows; y++) {
 		const uint8_t *m = mask.ptr<uint8_t>(y);
 		for (int x = 0; x < mask.cols; x++)
 			if (m[x] == cv::GC_FGD || m[x] == cv::GC_PR_FGD)
-				n++, su += x, sv += y;
+				nf++, su += x, sv += y;
 	}
-	step->foreground_px = (int)n;
-	const float bu = step->u_px - roi.x, bv = step->v_px - roi.y;
-	fifo_.push_back({(float)n, n > 0 ? (float)(su / n) - bu : 0.0f, n > 0 ? (float)(sv / n) - bv : 0.0f});
+	const double n = nf / (f * f);
+	step->foreground_px = (int)std::lround(n);
+	// The foreground centroid in full pixels, from the box centre.
+	const float du = nf > 0 ? (float)((su / nf + 0.5) / f - 0.5) - (step->u_px - roi.x) : 0.0f;
+	const float dv = nf > 0 ? (float)((sv / nf + 0.5) / f - 0.5) - (step->v_px - roi.y) : 0.0f;
+	fifo_.push_back({(float)n, du, dv});
 	while ((int)fifo_.size() > p_.fifo_len)
 		fifo_.pop_front();
 	if (stable() && n >= p_.min_foreground * tw * th) {

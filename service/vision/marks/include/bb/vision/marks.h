@@ -53,11 +53,19 @@ struct MarkParams {
 	// contrast in its strip of rows): fixed floors alone fail on a rough or
 	// glittering sea.
 	float min_contrast = 28;
-	float noise_factor = 1.6f;
+	float noise_factor = 3.5f;
+	float noise_quantile = 0.5f;
 	float roi_factor = 0.6f; // thresholds inside a charted ROI
 	int min_pixels = 3;
+	// A component this tall or taller is grown again against the
+	// background of a ring around it, at refine_factor x the threshold
+	// (a big mark biases the shrunk background).
+	int refine_min_px = 6;
+	float refine_factor = 1.2f;
 	int max_pixels = 40000;
-	float max_aspect = 1.8f;   // width / height of a body (ships and shores are wider)
+	// width / height (+1 px) of a mark with its topmark: every IALA body is
+	// about as tall as wide or taller; ships, shores and glints are wider.
+	float max_aspect = 1.3f;
 	float min_solidity = 0.3f; // pixels / box area
 	float min_colour_share = 0.3f; // of the body's pixels in the winning colour
 	// Lights: brighter than the background by light_contrast, on a dark
@@ -66,12 +74,14 @@ struct MarkParams {
 	float light_max_background = 70;
 	int max_light_px = 400;
 	// 1-sigma of the centre: sigma_floor_px + sigma_per_height x the body's
-	// height in px (the topmark cut and the lit/shaded sides scale with it),
-	// plus sigma_blur_px / sqrt(pixels) (few pixels, sampling); measured by
-	// `bridgebox vision-eval marks`.
+	// height in px (the topmark cut and the lit/shaded sides scale with it)
+	// + sigma_blur_px / sqrt(pixels) (few pixels, sampling) +
+	// sigma_low_contrast x height / score (at low contrast, in haze, a band
+	// may be lost); measured by `bridgebox vision-eval marks`.
 	float sigma_floor_px = 0.3f;
 	float sigma_per_height = 0.02f;
 	float sigma_blur_px = 0.8f;
+	float sigma_low_contrast = 0.15f;
 };
 
 struct MarkDetection {

@@ -8,11 +8,12 @@
 //   of the sea's brightness around the mark does not move the peak; its
 //   score is in [-1, 1], so one threshold serves every mark);
 // - the window: the template's box grown by search_margin x its size on
-//   each side (at least min_margin_px), centred on the prediction (or the
-//   last position);
+//   each side (min_margin_px .. max_margin_px), centred on the prediction
+//   (or the last position);
 // - GrabCut: on the found box grown by grabcut_margin (the box probable
 //   foreground, the ring background, as the spec says), grabcut_iterations
-//   iterations, only every grabcut_every frames (it costs ~20x the match);
+//   iterations, only every grabcut_every frames (it costs ~20x the match),
+//   on the region shrunk to at most grabcut_max_px pixels;
 // - the FIFO holds (foreground pixels, foreground centroid offset from the
 //   box centre) of the last fifo_len GrabCut runs; the template is replaced
 //   by the current box's content when the FIFO is full, the std dev of the
@@ -32,9 +33,11 @@ namespace bb::vision {
 struct TrackerParams {
 	float search_margin = 1.0f;
 	int min_margin_px = 8;
+	int max_margin_px = 32; // a big, close mark: the window stays small (cost ~ window x template)
 	float min_score = 0.6f;
 	int lost_after = 5;
-	int grabcut_every = 3;
+	int grabcut_every = 5;
+	int grabcut_max_px = 4096; // a bigger GrabCut region is shrunk to this many pixels first
 	int grabcut_iterations = 2;
 	float grabcut_margin = 0.5f;
 	int fifo_len = 5;
