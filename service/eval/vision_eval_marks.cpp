@@ -264,13 +264,25 @@ void evalFrame(int condition, const Frame &f, const sim::Image &img, const sim::
 		fig->beyond_3sigma += std::abs(du) > 3 * d.sigma_px || std::abs(dv) > 3 * d.sigma_px;
 		fig->colour_ok += night || d.colour == f.marks[i].colour;
 	}
+	// A ship's box in the id image, grown up by its height (masts and
+	// their lights stand above the hull and superstructure).
+	std::map<uint32_t, cv::Rect> ship_box;
+	for (int y = 0; y < ids.height; y++)
+		for (int x = 0; x < ids.width; x++) {
+			const uint32_t id = ids.id[(size_t)y * ids.width + x];
+			if (id > 1000 && id < 2000)
+				ship_box[id] |= cv::Rect(x, y, 1, 1);
+		}
 	for (size_t j = 0; j < det.size(); j++) {
 		if (of_det[j] >= 0)
 			continue;
 		fig->false_alarms++;
-		const int u = std::clamp((int)std::lround(det[j].u_px), 0, ids.width - 1),
-			  v = std::clamp((int)std::lround(det[j].v_px), 0, ids.height - 1);
-		fig->fa_on_ships += ids.id[(size_t)v * ids.width + u] > 1000 && ids.id[(size_t)v * ids.width + u] < 2000;
+		bool on_ship = false;
+		for (const auto &[id, b] : ship_box) {
+			const cv::Rect grown(b.x - 3, b.y - b.height - 3, b.width + 6, 2 * b.height + 6);
+			on_ship |= grown.contains(cv::Point((int)std::lround(det[j].u_px), (int)std::lround(det[j].v_px)));
+		}
+		fig->fa_on_ships += on_ship;
 	}
 
 	// Association: the charted marks predicted through a pose that is
@@ -318,8 +330,9 @@ std::string markdown(const Figures *fig, int seeds, int instants)
 	std::ostringstream o;
 	char b[256];
 	o << "Detection rate per range bin (eligible: in view, unoccluded, with body pixels; at night: the light on and\n"
-	     "drawn), in brackets the number of eligible cases; false alarms: detections near no mark; centre error\n"
-	     "against the truth (body centroid; at night the light's projection).\n\n";
+	     "drawn), in brackets the number of eligible cases; false alarms: detections near no mark (in brackets:\n"
+	     "on a ship, its hull, superstructure or navigation lights); centre error against the truth (body\n"
+	     "centroid; at night the light's projection).\n\n";
 	o << "| condition | 50-150 m | 150-400 m | 400 m-1 km | 1-2 km | 2-3 km | false alarms / frame (on ships) | "
 	     "centre RMS / max px | beyond 3 sigma | mean sigma px | colour right |\n";
 	o << "|---|---|---|---|---|---|---|---|---|---|---|\n";
