@@ -15,7 +15,8 @@ bool paramsValid(const TrackerParams &p)
 {
 	return p.search_margin > 0 && p.min_margin_px >= 1 && p.max_margin_px >= p.min_margin_px && p.grabcut_max_px >= 64 && p.min_score > -1 && p.min_score < 1 && p.lost_after >= 1 &&
 	       p.grabcut_every >= 1 && p.grabcut_iterations >= 1 && p.grabcut_margin > 0 && p.fifo_len >= 2 &&
-	       p.max_count_cv > 0 && p.max_offset_std_px > 0 && p.min_foreground >= 0 && p.min_foreground <= 1;
+	       p.max_count_cv > 0 && p.max_offset_std_px > 0 && p.min_foreground >= 0 && p.min_foreground <= 1 &&
+	       p.update_min_score >= p.min_score && p.update_min_score <= 1;
 }
 
 bool sizeValid(const uint8_t *rgb, int w, int h)
@@ -143,7 +144,7 @@ int TemplateTracker::update(const uint8_t *rgb, int width_px, int height_px, con
 	fifo_.push_back({(float)n, du, dv});
 	while ((int)fifo_.size() > p_.fifo_len)
 		fifo_.pop_front();
-	if (stable() && n >= p_.min_foreground * tw * th) {
+	if (stable() && n >= p_.min_foreground * tw * th && step->score >= p_.update_min_score) {
 		templ_ = img(step->box_px).clone();
 		step->template_updated = true;
 		updates_++;

@@ -63,8 +63,9 @@ cv::Mat seaFrame(int frame, cv::Point2f mark, bool occluded)
 	const cv::Rect body((int)std::lround(mark.x) - 6, (int)std::lround(mark.y) - 9, 12, 18);
 	cv::rectangle(img, body, cv::Scalar(200, 20, 15), cv::FILLED);
 	cv::rectangle(img, cv::Rect(body.x, body.y + 6, 12, 4), cv::Scalar(220, 220, 215), cv::FILLED);
-	if (occluded) // a grey hull over the mark's right two thirds
-		cv::rectangle(img, cv::Rect(body.x + 4, body.y - 6, 30, 30), cv::Scalar(90, 90, 95), cv::FILLED);
+	if (occluded) // a grey mast passing in front, right to left, 2 px a frame
+		cv::rectangle(img, cv::Rect(body.x + 14 - 2 * (frame - 14), body.y - 6, 4, 30), cv::Scalar(90, 90, 95),
+			      cv::FILLED);
 	return img;
 }
 
@@ -164,10 +165,11 @@ TEST(MarksTracker, FollowsAMovingMarkAndKeepsItsTemplateWhenOccluded)
 	cv::Mat f0 = seaFrame(0, at(0), false);
 	const cv::Rect box((int)std::lround(at(0).x) - 8, (int)std::lround(at(0).y) - 11, 16, 22);
 	ASSERT_EQ(tr.start(f0.data, f0.cols, f0.rows, box), 0);
-	int updates_clear = 0, updates_occluded = 0, grabcuts = 0;
+	int updates_clear = 0, updates_occluded = 0, found_occluded = 0, grabcuts = 0;
 	double worst = 0;
 	for (int f = 1; f <= 30; f++) {
 		const bool occluded = f >= 14 && f <= 22;
+		const bool over_body = f >= 16 && f <= 22; // the mast overlaps the can itself
 		cv::Mat img = seaFrame(f, at(f), occluded);
 		// The prediction: the last position plus the last motion (a
 		// constant-velocity guess, 2 px off), as the filter would give.
@@ -175,7 +177,10 @@ TEST(MarksTracker, FollowsAMovingMarkAndKeepsItsTemplateWhenOccluded)
 		TrackStep s;
 		ASSERT_EQ(tr.update(img.data, img.cols, img.rows, pred, &s), 0) << f;
 		grabcuts += s.grabcut_ran;
-		if (occluded) {
+		if (over_body) {
+			// Still found (the guard, not the score threshold, must keep
+			// the mast out of the template).
+			found_occluded += s.found && s.grabcut_ran;
 			updates_occluded += s.template_updated;
 			continue;
 		}
@@ -186,6 +191,7 @@ TEST(MarksTracker, FollowsAMovingMarkAndKeepsItsTemplateWhenOccluded)
 	EXPECT_LT(worst, 1.5);
 	EXPECT_GT(grabcuts, 10);
 	EXPECT_GE(updates_clear, 1);
+	EXPECT_GE(found_occluded, 4);
 	EXPECT_EQ(updates_occluded, 0);
 	EXPECT_FALSE(tr.lost());
 }

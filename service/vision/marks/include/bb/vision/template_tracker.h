@@ -18,8 +18,12 @@
 //   box centre) of the last fifo_len GrabCut runs; the template is replaced
 //   by the current box's content when the FIFO is full, the std dev of the
 //   count is below max_count_cv x its mean and that of the offset below
-//   max_offset_std_px, and the last count is above min_foreground x the box
-//   area. An occluder changes the foreground, so the template stays;
+//   max_offset_std_px, the last count is above min_foreground x the box
+//   area, and this frame's score is at least update_min_score. The last
+//   condition is ours: on a small region GrabCut often keeps the whole box
+//   as foreground, so count and offset alone let a mast passing in front
+//   into the template (tests/unit/vision); the view that replaces the
+//   template must still look like it;
 // - lost after lost_after frames in a row with a score below min_score.
 #pragma once
 
@@ -44,6 +48,7 @@ struct TrackerParams {
 	float max_count_cv = 0.15f;
 	float max_offset_std_px = 1.0f;
 	float min_foreground = 0.25f;
+	float update_min_score = 0.9f;
 };
 
 struct TrackStep {
