@@ -124,7 +124,7 @@ if [ -x "$build/bin/bench_marks" ]; then
 	echo "Mark detection (service/vision/marks), 1280x720 rendered frames, one core; peer: full-frame HSV + inRange + findContours"
 	printf '%-44s %8s\n' "detectMarks, whole frame, ms" "$(v detect_ms)"
 	printf '%-44s %8s\n' "detectMarks, sea band, ms" "$(v detect_band_ms)"
-	printf '%-44s %8s\n' "10 trackers (GrabCut every 3rd frame), ms" "$(v track10_ms)"
+	printf '%-44s %8s\n' "10 trackers (GrabCut every 5th frame), ms" "$(v track10_ms)"
 	printf '%-44s %8s\n' "10 trackers, GrabCut every frame, ms" "$(v track10_grabcut_every_frame_ms)"
 	printf '%-44s %8s %7.1fx\n' "detection + 10 trackers, ms (ours/peer)" "$(v total_ms)" "$(echo "$(v total_ms) $(v peer_hsv_ms)" | awk '{ print $1 / $2 }')"
 	printf '%-44s %8s\n' "peer, ms" "$(v peer_hsv_ms)"
