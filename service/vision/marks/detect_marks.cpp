@@ -26,7 +26,7 @@ namespace {
 
 enum PixelClass : uint8_t { kNone, kPxRed, kPxGreen, kPxYellow, kPxBlack, kPxWhite, kPxClasses };
 
-constexpr int kStripRows = 16, kTileCols = 8192;
+constexpr int kStripRows = 16, kTileCols = 8192; // kTileCols >= any width: whole rows
 
 // The colour of one candidate pixel from its value and its difference from
 // the background.
@@ -294,10 +294,11 @@ int detectMarks(const uint8_t *rgb, int width_px, int height_px, const MarkSearc
 	else
 		band.bg = small;
 
-	// The noise of each tile (16 rows x 128 columns) from a sample (every
-	// third pixel of every fourth row), then its candidates in one pass.
-	// Tiles, not whole rows: a glitter path must raise the threshold in
-	// itself, not beside it.
+	// The noise of each tile of 16 rows x kTileCols columns from a sample
+	// (every third pixel of every fourth row), then its candidates in one
+	// pass. The tiles are whole rows: tiles of 128 columns, meant to keep a
+	// glitter path's threshold to itself, let a near mark fill a tile and
+	// lose itself (docs/VISION.md).
 	cv::Mat1b mask(bh, width_px);
 	std::vector<uint8_t> bg_full(3 * (size_t)width_px);
 	const int n_strips = (bh + kStripRows - 1) / kStripRows, n_tiles = (width_px + kTileCols - 1) / kTileCols;

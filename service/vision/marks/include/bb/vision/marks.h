@@ -49,9 +49,10 @@ struct MarkParams {
 	int bg_shrink = 8;
 	int bg_median_cells = 7;
 	// A pixel is a candidate when its contrast against the background
-	// exceeds max(min_contrast, noise_factor x the 95th percentile of the
-	// contrast in its strip of rows): fixed floors alone fail on a rough or
-	// glittering sea.
+	// exceeds max(min_contrast, noise_factor x the noise_quantile quantile
+	// of the contrast in its strip of 16 rows): fixed floors alone fail on a
+	// rough or glittering sea. The median, not a high quantile: a big mark
+	// must not raise its own strip's threshold.
 	float min_contrast = 28;
 	float noise_factor = 3.5f;
 	float noise_quantile = 0.5f;
