@@ -86,7 +86,9 @@ int main()
 		cv::Rect box = d.box_px;
 		box.x -= 2, box.y -= 2, box.width += 4, box.height += 4;
 		box = box & cv::Rect(0, 0, w, h);
-		trackers.emplace_back();
+		vision::TrackerParams tp;
+		tp.grabcut_phase = i % tp.grabcut_every; // spread over the frames
+		trackers.emplace_back(tp);
 		trackers.back().start(frames[0].rgb.data(), w, h, box);
 	}
 	int grabcuts = 0, steps = 0;

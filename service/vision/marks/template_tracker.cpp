@@ -14,7 +14,8 @@ namespace {
 bool paramsValid(const TrackerParams &p)
 {
 	return p.search_margin > 0 && p.min_margin_px >= 1 && p.max_margin_px >= p.min_margin_px && p.grabcut_max_px >= 64 && p.min_score > -1 && p.min_score < 1 && p.lost_after >= 1 &&
-	       p.grabcut_every >= 1 && p.grabcut_iterations >= 1 && p.grabcut_margin > 0 && p.fifo_len >= 2 &&
+	       p.grabcut_every >= 1 &&
+	       p.grabcut_phase >= 0 && p.grabcut_phase < 1000000 && p.grabcut_iterations >= 1 && p.grabcut_margin > 0 && p.fifo_len >= 2 &&
 	       p.max_count_cv > 0 && p.max_offset_std_px > 0 && p.min_foreground >= 0 && p.min_foreground <= 1 &&
 	       p.update_min_score >= p.min_score && p.update_min_score <= 1;
 }
@@ -105,7 +106,7 @@ int TemplateTracker::update(const uint8_t *rgb, int width_px, int height_px, con
 	bad_ = 0;
 	u_ = step->u_px;
 	v_ = step->v_px;
-	if (frame_ % p_.grabcut_every != 0)
+	if ((frame_ + p_.grabcut_phase) % p_.grabcut_every != 0)
 		return 0;
 
 	// GrabCut on the found box and a ring around it (background).

@@ -41,6 +41,10 @@ struct TrackerParams {
 	float min_score = 0.6f;
 	int lost_after = 5;
 	int grabcut_every = 5;
+	// GrabCut runs on the frames where (frame + grabcut_phase) % grabcut_every
+	// == 0: give the trackers of one frame different phases (i % every), so
+	// that their GrabCuts do not all fall on the same frame.
+	int grabcut_phase = 0;
 	int grabcut_max_px = 4096; // a bigger GrabCut region is shrunk to this many pixels first
 	int grabcut_iterations = 2;
 	float grabcut_margin = 0.5f;
