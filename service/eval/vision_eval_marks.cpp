@@ -357,7 +357,8 @@ std::string markdown(const Figures *fig, int seeds, int instants)
 			      f.ambiguous, pct(f.pair_right, f.pair_targets).c_str());
 		o << b;
 	}
-	std::snprintf(b, sizeof b, "\n%d seeds x %d instants x %d conditions, %d marks each (`bridgebox vision-eval marks --seeds %d`).\n",
+	std::snprintf(b, sizeof b,
+		      "\n%d seeds x %d instants x %d conditions, %d marks each (`bridgebox vision-eval marks --seeds %d`).\n",
 		      seeds, instants, kConditions, (int)(std::size(kKinds) + 2), seeds);
 	o << b;
 	return o.str();

@@ -149,9 +149,10 @@ MarkColour lightColour(double r, double g, double b)
 bool paramsValid(const MarkParams &p)
 {
 	return p.bg_shrink >= 1 && p.bg_shrink <= 64 && p.bg_median_cells >= 1 && p.bg_median_cells % 2 == 1 &&
-	       p.bg_median_cells <= 31 && p.min_contrast > 0 && p.noise_factor >= 0 && p.noise_quantile > 0 && p.noise_quantile < 1 && p.roi_factor > 0 &&
-	       p.min_pixels >= 1 && p.max_pixels >= p.min_pixels && p.max_aspect > 0 && p.min_solidity >= 0 &&
-	       p.min_colour_share > 0 && p.refine_min_px >= 1 && p.refine_factor > 0 && p.min_colour_share <= 1 && p.light_contrast > 0 && p.max_light_px >= 1 &&
+	       p.bg_median_cells <= 31 && p.min_contrast > 0 && p.noise_factor >= 0 && p.noise_quantile > 0 &&
+	       p.noise_quantile < 1 && p.roi_factor > 0 && p.min_pixels >= 1 && p.max_pixels >= p.min_pixels &&
+	       p.max_aspect > 0 && p.min_solidity >= 0 && p.min_colour_share > 0 && p.min_colour_share <= 1 &&
+	       p.refine_min_px >= 1 && p.refine_factor > 0 && p.light_contrast > 0 && p.max_light_px >= 1 &&
 	       p.sigma_floor_px > 0 && p.sigma_per_height >= 0 && p.sigma_low_contrast >= 0 && p.sigma_blur_px >= 0;
 }
 
@@ -209,7 +210,8 @@ bool refineComponent(const Band &band, cv::Mat1i *labels, int l, int thr, cv::Re
 {
 	const int g = std::max(2, box->height / 4);
 	const cv::Rect outer =
-		cv::Rect(box->x - g, box->y - g, box->width + 2 * g, box->height + 2 * g) & cv::Rect(0, 0, labels->cols, labels->rows);
+		cv::Rect(box->x - g, box->y - g, box->width + 2 * g, box->height + 2 * g) &
+		cv::Rect(0, 0, labels->cols, labels->rows);
 	std::vector<uint8_t> ch[3];
 	for (int y = outer.y; y < outer.y + outer.height; y++)
 		for (int x = outer.x; x < outer.x + outer.width; x++) {

@@ -13,10 +13,11 @@ namespace {
 
 bool paramsValid(const TrackerParams &p)
 {
-	return p.search_margin > 0 && p.min_margin_px >= 1 && p.max_margin_px >= p.min_margin_px && p.grabcut_max_px >= 64 && p.min_score > -1 && p.min_score < 1 && p.lost_after >= 1 &&
-	       p.grabcut_every >= 1 &&
-	       p.grabcut_phase >= 0 && p.grabcut_phase < 1000000 && p.grabcut_iterations >= 1 && p.grabcut_margin > 0 && p.fifo_len >= 2 &&
-	       p.max_count_cv > 0 && p.max_offset_std_px > 0 && p.min_foreground >= 0 && p.min_foreground <= 1 &&
+	return p.search_margin > 0 && p.min_margin_px >= 1 && p.max_margin_px >= p.min_margin_px &&
+	       p.min_score > -1 && p.min_score < 1 && p.lost_after >= 1 && p.grabcut_every >= 1 &&
+	       p.grabcut_phase >= 0 && p.grabcut_phase < 1000000 && p.grabcut_iterations >= 1 &&
+	       p.grabcut_margin > 0 && p.grabcut_max_px >= 64 && p.fifo_len >= 2 && p.max_count_cv > 0 &&
+	       p.max_offset_std_px > 0 && p.min_foreground >= 0 && p.min_foreground <= 1 &&
 	       p.update_min_score >= p.min_score && p.update_min_score <= 1;
 }
 
@@ -79,7 +80,8 @@ int TemplateTracker::update(const uint8_t *rgb, int width_px, int height_px, con
 	const int mx = std::clamp((int)std::lround(p_.search_margin * tw), p_.min_margin_px, p_.max_margin_px);
 	const int my = std::clamp((int)std::lround(p_.search_margin * th), p_.min_margin_px, p_.max_margin_px);
 	const cv::Rect frame(0, 0, width_px, height_px);
-	const cv::Rect win = cv::Rect((int)std::lround(cu - 0.5f * (tw - 1)) - mx, (int)std::lround(cv_ - 0.5f * (th - 1)) - my,
+	const cv::Rect win = cv::Rect((int)std::lround(cu - 0.5f * (tw - 1)) - mx,
+				      (int)std::lround(cv_ - 0.5f * (th - 1)) - my,
 				      tw + 2 * mx, th + 2 * my) &
 			     frame;
 	frame_++;
