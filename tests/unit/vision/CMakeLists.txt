@@ -11,3 +11,11 @@ bb_add_gtest(vision_calibrate_cli SOURCES test_calibrate_cli.cpp LIBS bb_vision_
 target_compile_definitions(vision_calibrate_cli PRIVATE
   BB_BRIDGEBOX_BIN="$<TARGET_FILE:bridgebox-box>" BB_EMULATOR="${BB_EMULATOR_STR}")
 add_dependencies(vision_calibrate_cli bridgebox-box)
+
+# Marks (bb_vision_marks): the pure detector, association and tracker in
+# every set; on the simulator's frames in the host set.
+bb_add_gtest(vision_marks SOURCES test_marks_pure.cpp LIBS bb_vision_marks)
+# On the simulator's frames: needs the renderer (host set only, label gl).
+if(BB_TEST_SET STREQUAL "all")
+  bb_add_gtest(vision_marks_render SOURCES test_marks_render.cpp LIBS bb_vision_marks bb_sim_render_demo_scenes LABELS gl)
+endif()
