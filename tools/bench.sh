@@ -150,3 +150,16 @@ if [ -x "$build/bin/bench_chart" ]; then
 	printf '%-34s %10s\n' "frame, us" "$(v cell_frame_us)"
 	printf '%-34s %10s\n' "peer: frame with the scan, us" "$(v cell_frame_scan_us)"
 fi
+
+if [ -x "$build/bin/bench_horizon" ]; then
+	"$build/bin/bench_horizon" > "$out/horizon.txt"
+	v() { awk -v k="$1" '$1 == k { print $2 }' "$out/horizon.txt"; }
+	echo
+	echo "Horizon (service/vision/horizon), one 1280x720 frame of the simulator (coast, ships, buoys), one core, median of 31"
+	printf '%-44s %10s %8s\n' "" "ms" "found"
+	printf '%-44s %10s %8s\n' "detectHorizon, whole frame" "$(v horizon_ms)" "$(v horizon_found)"
+	printf '%-44s %10s %8s\n' "detectHorizon, prior band (0.5 deg sigma)" "$(v horizon_prior_ms)" "$(v horizon_prior_found)"
+	printf '%-44s %10s %8s %7.1fx\n' "peer: grey + Canny + HoughLinesP, full frame" "$(v peer_canny_hough_ms)" "$(v peer_lines) lines" \
+		"$(echo "$(v peer_canny_hough_ms) $(v horizon_ms)" | awk '{ print $1 / $2 }')"
+	echo "(ratio: the peer's time / ours over the whole frame; the peer finds line segments, not yet a horizon)"
+fi

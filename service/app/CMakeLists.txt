@@ -35,7 +35,7 @@ target_include_directories(bb_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # the front execs it for every other command). The cross build keeps one
 # program named bridgebox: its tests run under qemu-aarch64, which follows
 # no execv without the host's binfmt_misc.
-set(bb_full_sources main.cpp cmd_sim.cpp cmd_envelope.cpp replay_report.cpp)
+set(bb_full_sources main.cpp cmd_sim.cpp cmd_envelope.cpp cmd_vision_eval.cpp replay_report.cpp)
 if(CMAKE_CROSSCOMPILING)
   add_executable(bridgebox ${bb_full_sources})
   target_link_libraries(bridgebox PRIVATE bb_app bb_sim bb_eval bb_build_flags)

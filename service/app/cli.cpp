@@ -28,6 +28,7 @@ const Command *commands()
 		{"scenario-schema", "print the reference of every scenario key", cmdScenarioSchema},
 		{"contact-sheet", "render a scenario's camera under each visual condition", cmdContactSheet},
 		{"envelope", "measure the filter over the operating envelope of simulated voyages", cmdEnvelope},
+		{"vision-eval", "measure the vision modules on the simulator's camera frames", cmdVisionEval},
 		{nullptr, nullptr, nullptr},
 	};
 	return list;

@@ -28,6 +28,7 @@ int cmdCheckScenario(int argc, char **argv);
 int cmdScenarioSchema(int argc, char **argv);
 int cmdContactSheet(int argc, char **argv);
 int cmdEnvelope(int argc, char **argv);
+int cmdVisionEval(int argc, char **argv);
 int cmdFrames(int argc, char **argv);
 int cmdNmeaDecode(int argc, char **argv);
 int cmdAisDecode(int argc, char **argv);

@@ -48,6 +48,11 @@ int cmdEnvelope(int, char **)
 	return notInThisBuild("envelope");
 }
 
+int cmdVisionEval(int, char **)
+{
+	return notInThisBuild("vision-eval");
+}
+
 bool replayReportBuilt()
 {
 	return false;

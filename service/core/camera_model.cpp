@@ -48,6 +48,23 @@ bool CameraModel::project(const Eigen::Vector3d &p_c, Eigen::Vector2d *uv, doubl
 	return projectNormalized(Eigen::Vector2d(p_c.x() / p_c.z(), p_c.y() / p_c.z()), uv);
 }
 
+Eigen::Vector3d CameraModel::unprojectRay(const Eigen::Vector2d &uv) const
+{
+	const double xd = (uv.x() - cx_) / fx_, yd = (uv.y() - cy_) / fy_;
+	const double k1 = d_[0], k2 = d_[1], p1 = d_[2], p2 = d_[3], k3 = d_[4];
+	double x = xd, y = yd;
+	if (k1 != 0 || k2 != 0 || p1 != 0 || p2 != 0 || k3 != 0) {
+		for (int it = 0; it < 20; it++) {
+			const double r2 = x * x + y * y;
+			const double radial = 1 + r2 * (k1 + r2 * (k2 + r2 * k3));
+			const double nx = (xd - 2 * p1 * x * y - p2 * (r2 + 2 * x * x)) / radial;
+			y = (yd - p1 * (r2 + 2 * y * y) - 2 * p2 * x * y) / radial;
+			x = nx;
+		}
+	}
+	return Eigen::Vector3d(x, y, 1).normalized();
+}
+
 bool CameraModel::inImage(const Eigen::Vector2d &uv, double margin) const
 {
 	return uv.x() >= -0.5 - margin && uv.y() >= -0.5 - margin && uv.x() <= w_ - 0.5 + margin &&

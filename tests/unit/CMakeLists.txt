@@ -16,6 +16,7 @@ add_subdirectory(nav)
 add_subdirectory(route)
 add_subdirectory(chart)
 add_subdirectory(pipeline)
+add_subdirectory(vision)
 # The simulator, the renderer, the overlay, the video writer, the pose
 # module and the filter's statistical suites: pure computation on
 # simulated data, run in the host build only (BB_TEST_SET, CMakeLists.txt).

@@ -78,3 +78,30 @@ TEST(CameraModel, RefusesPointsWhereTheDistortionFoldsBack)
 	EXPECT_TRUE(m.project(Eigen::Vector3d(0.9, 0, 1), &uv));
 	EXPECT_FALSE(m.project(Eigen::Vector3d(1.8, 0, 1), &uv));
 }
+
+TEST(CameraModel, UnprojectRayMatchesOpenCvUndistortPoints)
+{
+	// Every 16th pixel of a barrel lens with tangential terms: the ray's
+	// normalised point against cv::undistortPoints (same iteration, 20
+	// rounds), and projecting the ray back lands on the pixel.
+	const bb::CameraModel m(1280, 720, 700, 700, 640, 360, {-0.28, 0.09, 0.0006, -0.0004, -0.012});
+	std::vector<cv::Point2d> px, xy;
+	for (int v = 0; v < 720; v += 16)
+		for (int u = 0; u < 1280; u += 16)
+			px.emplace_back(u, v);
+	cv::Mat K = (cv::Mat_<double>(3, 3) << 700, 0, 640, 0, 700, 360, 0, 0, 1);
+	std::vector<double> dist(m.distortion().begin(), m.distortion().end());
+	cv::undistortPoints(px, xy, K, dist, cv::noArray(), cv::noArray(),
+			    cv::TermCriteria(cv::TermCriteria::COUNT, 20, 0));
+	double worst_xy = 0, worst_px = 0;
+	for (size_t i = 0; i < px.size(); i++) {
+		const Eigen::Vector3d r = m.unprojectRay(Eigen::Vector2d(px[i].x, px[i].y));
+		EXPECT_NEAR(r.norm(), 1, 1e-12);
+		worst_xy = std::max(worst_xy, std::hypot(r.x() / r.z() - xy[i].x, r.y() / r.z() - xy[i].y));
+		Eigen::Vector2d back;
+		ASSERT_TRUE(m.project(r, &back));
+		worst_px = std::max(worst_px, (back - Eigen::Vector2d(px[i].x, px[i].y)).norm());
+	}
+	EXPECT_LT(worst_xy, 1e-6);
+	EXPECT_LT(worst_px, 0.01);
+}

@@ -32,6 +32,9 @@ public:
 	bool project(const Eigen::Vector3d &p_c, Eigen::Vector2d *uv_px, double min_z_m = 0.1) const;
 	// The same for a normalised image point (x/z, y/z).
 	bool projectNormalized(const Eigen::Vector2d &xy, Eigen::Vector2d *uv_px) const;
+	// The unit ray (camera axes) through a pixel: the distortion inverted
+	// by fixed-point iteration, as cv::undistortPoints does (20 rounds).
+	Eigen::Vector3d unprojectRay(const Eigen::Vector2d &uv_px) const;
 	// Inside the image, with a margin (pixels; negative shrinks).
 	bool inImage(const Eigen::Vector2d &uv_px, double margin_px = 0) const;
 
