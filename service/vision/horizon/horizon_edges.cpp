@@ -63,7 +63,8 @@ double lineAt(const double *y, int a, int b, double at)
 // so the sea line is taken as close below as the coarse estimate allows
 // (it lies in that ramp, below the true line); what is left of the ramp's
 // curvature biases the edge down by a fraction of a pixel (docs/VISION.md).
-// NaN when the window leaves the image or the step is below min_step.
+// NaN when the window leaves the image, the step is below min_step or the
+// rows above it are not smooth.
 double refineEdge(const uint8_t *rgb, int w, int h, int x0, int cols, double v_coarse, double min_step)
 {
 	const int vc = (int)std::lround(v_coarse);
@@ -73,6 +74,15 @@ double refineEdge(const uint8_t *rgb, int w, int h, int x0, int cols, double v_c
 	double y[14];
 	for (int k = a; k <= b; k++)
 		y[k - a] = rowMean(rgb, w, k, x0, cols);
+	// Above a horizon is sky: smooth. Rows above the edge that scatter
+	// about their line by a fifth of the step are sea texture (a wave's
+	// edge below a horizon lost in haze), not sky.
+	double scatter = 0;
+	for (int k = 0; k <= 4; k++)
+		scatter += std::pow(y[k] - lineAt(y, 0, 4, k), 2) / 5;
+	const double step_size = std::abs(lineAt(y, 0, 4, 7) - lineAt(y, 10, 13, 7));
+	if (std::sqrt(scatter) > 0.2 * step_size)
+		return NAN;
 	double sky_rows = 0;
 	for (int k = 5; k <= 9; k++) { // rows vc-4 .. vc
 		const double sky = lineAt(y, 0, 4, k), sea = lineAt(y, 10, 13, k);
