@@ -44,8 +44,9 @@ Vector3d downFor(double pitch_rad, double roll_rad)
 			std::sin(pitch_rad));
 }
 
-// What lies along a ray, as an sRGB colour; `elev` is the elevation above
-// the local horizontal, `az` the angle to the right of the optical axis.
+// What lies along a ray, as an sRGB colour; `elev` is the sine of the
+// elevation above the local horizontal, `az` the tangent of the angle to
+// the right of the optical axis.
 using Look = std::function<cv::Vec3f(const Vector3d &r, double elev_rad, double az_rad, bool sea)>;
 
 cv::Vec3f defaultLook(const Vector3d &, double elev, double, bool sea)
@@ -116,8 +117,10 @@ std::vector<uint8_t> draw(const CameraModel &cam, const Vector3d &down, double d
 	for (size_t i = 0; i < r.size(); i++) {
 		noise = noise * 1664525u + 1013904223u;
 		const float tex = float((noise >> 16) % 17) - 8.0f;
-		const double elev = -std::asin(r[i].dot(down));
-		const double az = std::atan2(r[i].dot(right), r[i].dot(fwd));
+		// sin(elevation) and tan(azimuth) stand in for the angles (cheap
+		// under QEMU; the looks only compare them with small thresholds).
+		const double elev = -r[i].dot(down);
+		const double az = r[i].dot(right) / r[i].dot(fwd);
 		const cv::Vec3f sky = look(r[i], elev, az, false);
 		const cv::Vec3f sea = look(r[i], elev, az, true) + cv::Vec3f(tex, tex, tex);
 		const cv::Vec3f c = sky * (1 - cover[i]) + sea * cover[i];
