@@ -121,8 +121,10 @@ TEST(ObjectTrack, ConsistentFromOneDetectionToTwentySeconds)
 {
 #ifdef BB_TEST_SLOW_BUILD
 	const int runs = 15;
+	const double nees6_lo = 1.5; // the mean of 15 runs spreads more
 #else
 	const int runs = 60;
+	const double nees6_lo = 2.5;
 #endif
 	Noise noise{std::mt19937_64(11)};
 	std::printf("range_m  init_err_rms_m  init_nees3  end_err_rms_m  end_sigma_m  end_nees6  gated\n");
@@ -149,7 +151,7 @@ TEST(ObjectTrack, ConsistentFromOneDetectionToTwentySeconds)
 		// covariance off by a factor of two.
 		EXPECT_GT(n0, 1.5);
 		EXPECT_LT(n0, 5.0);
-		EXPECT_GT(n1, 2.5);
+		EXPECT_GT(n1, nees6_lo);
 		EXPECT_LT(n1, 10.0);
 		// Twenty seconds of bearings on a closing object beat the
 		// single-frame sea-plane range.
