@@ -343,8 +343,10 @@ void fillAngles(const CameraModel &cam, const Line &l, const Eigen::Matrix2d &jt
 int detectHorizon(const uint8_t *rgb, int w, int h, const CameraModel &cam, double height_m,
 		  const HorizonPrior *prior, const HorizonParams &p, HorizonResult *out)
 {
-	if (!rgb || !out || w < 64 || h < 32 || w != cam.width() || h != cam.height() || !(height_m > 0) ||
-	    !(height_m <= 2000) || !paramsOk(p))
+	if (!rgb || !out || w < 64 || h < 32 || w > 16384 || h > 16384 || w != cam.width() || h != cam.height() ||
+	    !(height_m > 0) || !(height_m <= 2000) || !paramsOk(p))
+		return -EINVAL;
+	if (!(cam.fx() > 0) || !(cam.fy() > 0) || !std::isfinite(cam.fx() + cam.fy() + cam.cx() + cam.cy()))
 		return -EINVAL;
 	if (prior && (!(std::abs(prior->down_c.norm() - 1) < 1e-3) || !(prior->sigma_rad > 0) ||
 		      !(prior->sigma_rad <= 0.5)))

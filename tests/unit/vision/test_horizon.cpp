@@ -242,12 +242,46 @@ TEST(Horizon, BadArgumentsAreEinval)
 	bad.down_c = Vector3d(0, 1, 0);
 	bad.sigma_rad = 0;
 	EXPECT_EQ(bb::vision::detectHorizon(rgb.data(), kW, kH, cam, 20, &bad, p, &r), -EINVAL);
+	const CameraModel no_focal(kW, kH, 0, 0, 320, 180, {0, 0, 0, 0, 0});
+	EXPECT_EQ(bb::vision::detectHorizon(rgb.data(), kW, kH, no_focal, 20, nullptr, p, &r), -EINVAL);
+	bad.sigma_rad = 0.01;
+	bad.down_c = Vector3d(NAN, 1, 0);
+	EXPECT_EQ(bb::vision::detectHorizon(rgb.data(), kW, kH, cam, 20, &bad, p, &r), -EINVAL);
 	HorizonParams q;
 	q.column_step_px = 0;
 	EXPECT_EQ(bb::vision::detectHorizon(rgb.data(), kW, kH, cam, 20, nullptr, q, &r), -EINVAL);
 	q = HorizonParams{};
 	q.refraction_k = 1;
 	EXPECT_EQ(bb::vision::detectHorizon(rgb.data(), kW, kH, cam, 20, nullptr, q, &r), -EINVAL);
+}
+
+TEST(Horizon, NoiseFramesNeverCrashAndRarelyFindALine)
+{
+	// Fuzz-like input: uniform noise, and noise in blocks (edges
+	// everywhere). Whatever it returns must be a well-formed result.
+	const CameraModel cam = camera();
+	uint32_t x = 99;
+	int found = 0;
+	for (int frame = 0; frame < 6; frame++) {
+		std::vector<uint8_t> rgb((size_t)kW * kH * 3);
+		const int block = 1 << frame; // 1 .. 32 px
+		for (int v = 0; v < kH; v++)
+			for (int u = 0; u < kW; u++)
+				for (int c = 0; c < 3; c++) {
+					x = x * 1664525u + 1013904223u;
+					rgb[((size_t)v * kW + u) * 3 + c] =
+						(uint8_t)((x >> 24) ^ (uint32_t)(((v / block) * 131 + (u / block) * 71) & 0xff));
+				}
+		HorizonResult r;
+		ASSERT_EQ(bb::vision::detectHorizon(rgb.data(), kW, kH, cam, 20, nullptr, HorizonParams{}, &r), 0);
+		ASSERT_NE(r.reason, nullptr);
+		if (r.found) {
+			found++;
+			EXPECT_NEAR(r.down_c.norm(), 1, 1e-9);
+			EXPECT_TRUE(std::isfinite(r.sigma_pitch_rad) && std::isfinite(r.sigma_roll_rad));
+		}
+	}
+	EXPECT_LE(found, 1);
 }
 
 TEST(Horizon, ThePriorsBandIgnoresAHorizonLikeEdgeOutsideIt)

@@ -109,7 +109,9 @@ double horizonDip_rad(double camera_height_m, double earth_radius_m, double refr
 // the sea. prior: nullptr searches the whole frame.
 // Returns 0 with *out filled ("not found" is out->found = false with its
 // reason), or -EINVAL: null rgb or out, a size that does not match the
-// camera or is below 64 x 32, a height outside (0, 2000] m, a bad prior
+// camera or is outside 64 x 32 .. 16384 x 16384, a camera whose focal
+// lengths are not positive or whose intrinsics are not finite, a height
+// outside (0, 2000] m, a bad prior
 // (not unit within 1e-3, sigma not in (0, 0.5] rad) or params out of range.
 int detectHorizon(const uint8_t *rgb, int width_px, int height_px, const CameraModel &cam, double camera_height_m,
 		  const HorizonPrior *prior, const HorizonParams &p, HorizonResult *out);
