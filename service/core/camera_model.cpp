@@ -79,6 +79,16 @@ bool CameraModel::project(const Eigen::Vector3d &p_c, Eigen::Vector2d *uv, doubl
 	return projectNormalized(Eigen::Vector2d(p_c.x() / p_c.z(), p_c.y() / p_c.z()), uv);
 }
 
+Eigen::Vector3d CameraModel::unprojectRay(const Eigen::Vector2d &uv) const
+{
+	// undistort()'s ray; outside the distortion's valid field (where it
+	// has none) the pinhole's, which is what the pixel would be without it.
+	Eigen::Vector2d xy;
+	if (!undistort(uv, &xy))
+		xy = Eigen::Vector2d((uv.x() - cx_) / fx_, (uv.y() - cy_) / fy_);
+	return Eigen::Vector3d(xy.x(), xy.y(), 1).normalized();
+}
+
 bool CameraModel::inImage(const Eigen::Vector2d &uv, double margin) const
 {
 	return uv.x() >= -0.5 - margin && uv.y() >= -0.5 - margin && uv.x() <= w_ - 0.5 + margin &&

@@ -37,6 +37,9 @@ public:
 	// 1e-9 px where the distortion is valid). False when it does not
 	// converge or lands outside the valid field.
 	bool undistort(const Eigen::Vector2d &uv_px, Eigen::Vector2d *xy) const;
+	// The unit ray (camera axes) through a pixel: undistort()'s point as a
+	// unit vector (the pinhole's where the distortion has no inverse).
+	Eigen::Vector3d unprojectRay(const Eigen::Vector2d &uv_px) const;
 	// Inside the image, with a margin (pixels; negative shrinks).
 	bool inImage(const Eigen::Vector2d &uv_px, double margin_px = 0) const;
 
