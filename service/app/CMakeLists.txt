@@ -25,7 +25,7 @@ add_library(bb_app STATIC
   cmd_calibrate.cpp calibrate_yaml.cpp config_files.cpp load_config.cpp)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 target_include_directories(bb_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(bb_app PUBLIC bb_cli_base bb_config bb_chart bb_log bb_core bb_serial bb_nmea bb_ais bb_fusion bb_ingest bb_imu bb_capture bb_camera bb_gpio bb_live bb_pipeline bb_nav bb_picture_sinks bb_gl_frame_renderer bb_overlay bb_overlay_render bb_render_egl bb_route bb_video bb_vision_calib bb_common
+target_link_libraries(bb_app PUBLIC bb_cli_base bb_config bb_chart bb_log bb_core bb_serial bb_nmea bb_ais bb_fusion bb_ingest bb_imu bb_capture bb_camera bb_gpio bb_live bb_pipeline bb_nav bb_picture_sinks bb_gl_frame_renderer bb_overlay bb_overlay_render bb_render_egl bb_route bb_video bb_vision_calib bb_vision_stage bb_common
   PRIVATE ${OpenCV_LIBS} bb_build_flags)
 target_include_directories(bb_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 

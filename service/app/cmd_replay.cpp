@@ -14,6 +14,7 @@
 #include <bb/err.h>
 #include <bb/log/recording_scan.h>
 #include <bb/output/replay_out.h>
+#include <bb/core/frames.h>
 #include <bb/ingest/recording_router.h>
 #include <bb/log/channels.h>
 #include <bb/nav/safety_messages.h>
@@ -21,6 +22,7 @@
 #include <bb/pipeline/replay.h>
 #include <bb/route/ecdis_route.h>
 #include <bb/route/route_io.h>
+#include <bb/vision/vision_stage.h>
 #include <bb/time.h>
 
 #include <cerrno>
@@ -40,7 +42,7 @@ namespace {
 const char kUsage[] =
 	"usage: bridgebox replay [--speed max|recorded] [--rate FACTOR] [--report DIR]\n"
 	"                        [--out DIR [--still-every S] [--palette day|dusk|night]]\n"
-	"                        [--route FILE.rtz|FILE.gpx] FILE.mcap\n\n"
+	"                        [--route FILE.rtz|FILE.gpx] [--vision] FILE.mcap\n\n"
 	"Run a recording's raw sensor data through the drivers' parsing code and\n"
 	"print what was read, per channel.\n\n"
 	"  --speed max       as fast as possible (default)\n"
@@ -55,7 +57,10 @@ const char kUsage[] =
 	"  --palette P       day, dusk or night instead of the recording's\n"
 	"  --pose-log FILE   every frame's pose, all digits (compare with `run --pose-log`)\n"
 	"  --route FILE      follow and draw this planned route (RTZ or GPX) instead of the\n"
-	"                    one the recorded configuration names (read if it is still there)\n\n"
+	"                    one the recorded configuration names (read if it is still there)\n"
+	"  --vision          run vision on the frames (horizon, marks; vision.enabled) and let it\n"
+	"                    aid the filter (fusion.camera.enabled), whatever the recording's\n"
+	"                    configuration says (docs/VISION.md)\n\n"
 	"Exit status: 0 the recording was clean, 1 it was damaged (cut, CRC errors: what\n"
 	"was lost is listed), 2 nothing was readable or the command line was wrong.\n";
 
@@ -149,6 +154,7 @@ int cmdReplay(int argc, char **argv)
 		{"palette", required_argument, nullptr, 'P'},
 		{"pose-log", required_argument, nullptr, 'L'},
 		{"route", required_argument, nullptr, 'T'},
+		{"vision", no_argument, nullptr, 'V'},
 		{"help", no_argument, nullptr, 'h'},
 		{nullptr, 0, nullptr, 0},
 	};
@@ -156,6 +162,7 @@ int cmdReplay(int argc, char **argv)
 	std::string report_dir, pose_log_path, route_path;
 	output::ReplayOutOptions out_opts;
 	double settle_s = 60.0;
+	bool vision = false;
 	int c;
 	optind = 1;
 	while ((c = getopt_long(argc, argv, "h", opts, nullptr)) != -1) {
@@ -184,6 +191,9 @@ int cmdReplay(int argc, char **argv)
 			break;
 		case 'T':
 			route_path = optarg;
+			break;
+		case 'V':
+			vision = true;
 			break;
 		case 'O':
 			out_opts.dir = optarg;
@@ -266,7 +276,13 @@ int cmdReplay(int argc, char **argv)
 	std::unique_ptr<pipeline::FrameRenderer> renderer;
 	if (!out_opts.dir.empty() && output::prepareReplayOut(cfg, out_opts, &renderer, std::cerr) < 0)
 		return kExitFailure;
+	if (vision) {
+		cfg.vision.enabled = true;
+		cfg.fusion.camera.enabled = true;
+	}
 	pipeline::Pipeline p(cfg, std::move(renderer));
+	if (cfg.vision.enabled)
+		p.setVision(vision::makeVisionStage(cfg));
 	if (!charts.cells.empty())
 		p.setCharts(charts);
 	// The route: --route's, else the one the recorded configuration named,
@@ -373,6 +389,19 @@ int cmdReplay(int argc, char **argv)
 			    (unsigned long long)st.water.received, (unsigned long long)st.water.fused,
 			    (unsigned long long)st.water.rejected, (unsigned long long)st.water.invalid,
 			    p.fusion().current().x(), p.fusion().current().y());
+	if (cfg.vision.enabled) {
+		const pipeline::VisionStats &v = p.visionStats();
+		const Eigen::Vector3d m = p.fusion().mountSigma_rad();
+		std::printf("vision: %llu frames (%llu not taken), horizon in %llu; %llu marks detected, %llu associated "
+			    "(%llu ambiguous, %llu near no charted aid); filter: %llu marks fused, %llu rejected, horizon %llu "
+			    "fused, %llu rejected; mounting sigma %.3f %.3f %.3f deg\n",
+			    (unsigned long long)v.frames, (unsigned long long)v.frames_dropped, (unsigned long long)v.horizons,
+			    (unsigned long long)v.detections, (unsigned long long)v.associated,
+			    (unsigned long long)v.ambiguous, (unsigned long long)v.unassociated,
+			    (unsigned long long)st.camera_marks.fused, (unsigned long long)st.camera_marks.rejected,
+			    (unsigned long long)st.horizon.fused, (unsigned long long)st.horizon.rejected,
+			    rad2deg(m.x()), rad2deg(m.y()), rad2deg(m.z()));
+	}
 	if (st.gnss_suspect_events > 0)
 		std::printf("GNSS suspect %llu times: fixes the inertial motion could not explain (spoofing or a "
 			    "receiver fault), not fused until they agreed again\n",

@@ -17,6 +17,7 @@
 #include <bb/output/video_still_sink.h>
 #include <bb/pipeline/pipeline.h>
 #include <bb/time.h>
+#include <bb/vision/vision_stage.h>
 
 #include <atomic>
 #include <csignal>
@@ -82,6 +83,10 @@ int runOnce(Config *cfg, route::Route *rt, chart::ChartSet *charts, const RunOpt
 			renderer.reset(); // fusion and outputs go on without a picture
 	}
 	pipeline::Pipeline p(*cfg, std::move(renderer));
+	// Vision in the frame path, on every vision.every_n_frames-th frame:
+	// the same frames a replay of this run's recording takes (docs/VISION.md).
+	if (cfg->vision.enabled)
+		p.setVision(vision::makeVisionStage(*cfg));
 	if (!rt->waypoints.empty())
 		p.setRoute(*rt);
 	if (!charts->cells.empty())

@@ -188,6 +188,21 @@ int writeFusionReport(const std::string &dir, const FusionReplayResult &r, doubl
 			      a.p95, a.max, b.rms, b.p95, b.max);
 		md << buf;
 	}
+	// The camera's mounting, when the camera aided the filter (its sigma
+	// is zero otherwise): the estimate against the simulator's.
+	const bool mount = std::any_of(s.begin(), s.end(), [](auto &x) { return x.sig_mount_deg[2] > 0; });
+	for (int k = 0; mount && k < 3; k++) {
+		static const char *const keys[] = {"mounting_roll_deg", "mounting_pitch_deg", "mounting_yaw_deg"};
+		const auto f = [k](const FusionErrorSample &x) { return x.err_mount_deg[k]; };
+		const ErrorStats a = errorStats(pick(s, 0, f)), b = errorStats(pick(s, settle_s, f));
+		std::snprintf(buf, sizeof buf,
+			      "  \"%s\": {\"rms\": %.6g, \"max\": %.6g, \"settled_rms\": %.6g, \"settled_max\": %.6g},\n",
+			      keys[k], a.rms, a.max, b.rms, b.max);
+		js << buf;
+		std::snprintf(buf, sizeof buf, "| %s | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g |\n", keys[k], a.rms, a.p95,
+			      a.max, b.rms, b.p95, b.max);
+		md << buf;
+	}
 	const ErrorStats ra = errorStats(reg_all), rs = errorStats(reg_settled);
 	std::snprintf(buf, sizeof buf,
 		      "  \"registration_buoys_px\": {\"rms\": %.6g, \"p95\": %.6g, \"max\": %.6g, \"n\": %zu, "

@@ -169,3 +169,31 @@ TEST(AtonOverlay, ChartedAidWithAFarAisPositionSaysByHowMuch)
 	t.ais_offset_m = 84.6;
 	EXPECT_NE(compose(t).label.find("\nAIS pos. differs 85 m"), std::string::npos) << compose(t).label;
 }
+
+TEST(SeenMarks, SymbolGoesWhereTheCameraSawItWithTicks)
+{
+	// Vision associated a detection with the aid (docs/VISION.md): its box
+	// is centred on the detection, not on the projection, and carries four
+	// ticks toward its centre that an unseen aid does not have.
+	OverlayTarget t = aidAhead(kFromChart);
+	OverlaySettings s;
+	s.grid = s.range_rings = s.trajectory = s.horizon = s.heading_tape = s.state_panel = s.zoom = false;
+	Composer c(kCam, s, measure);
+	FrameInput in;
+	in.pose = levelPose();
+	in.targets = {t};
+	DrawList plain, seen;
+	Composer::Stats st0, st1;
+	c.compose(in, &plain, &st0);
+	ASSERT_EQ(st0.centres.size(), 1u);
+	const Vec2 projected = st0.centres[0].second;
+	in.targets[0].seen = true;
+	in.targets[0].seen_u_px = projected.x + 7;
+	in.targets[0].seen_v_px = projected.y - 3;
+	Composer c2(kCam, s, measure);
+	c2.compose(in, &seen, &st1);
+	ASSERT_EQ(st1.centres.size(), 1u);
+	EXPECT_NEAR(st1.centres[0].second.x, projected.x + 7, 1e-3);
+	EXPECT_NEAR(st1.centres[0].second.y, projected.y - 3, 1e-3);
+	EXPECT_EQ(axisAlignedSegments(seen), axisAlignedSegments(plain) + 4);
+}
