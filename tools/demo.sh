@@ -26,9 +26,11 @@ echo
 echo "== bridgebox info"
 "$bb" info "$out/sample-voyage.mcap" | grep -v '^      '
 echo
-echo "== the AR overlay of the voyage (bridgebox replay --out)"
+echo "== the AR overlay of the voyage, with vision (bridgebox replay --out --vision)"
+# --vision: the horizon and the buoys found in each frame snap the symbols
+# and aid the filter (docs/VISION.md); the recording was made without it.
 rm -f "$out"/still-*.png "$out"/overlay-*.png
-"$bb" replay "$out/sample-voyage.mcap" --out "$out" --still-every 20 --route "$route"
+"$bb" replay "$out/sample-voyage.mcap" --out "$out" --still-every 20 --route "$route" --vision
 cat "$out/summary.txt"
 echo
 echo "== the filter against the simulator's truth (bridgebox replay --report)"

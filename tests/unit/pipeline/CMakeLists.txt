@@ -33,3 +33,4 @@ bb_add_gtest(pipeline_chart_view SOURCES test_chart_view.cpp LIBS bb_pipeline bb
 # AIS safety text from the simulator to the banner.
 bb_add_gtest(pipeline_ais_safety_text SOURCES test_pipeline_safety.cpp LIBS bb_pipeline bb_nav bb_sim bb_log bb_config)
 set_tests_properties(pipeline_ais_safety_text PROPERTIES TIMEOUT 1200)
+bb_add_gtest(pipeline_vision SOURCES test_pipeline_vision.cpp LIBS bb_pipeline bb_nav bb_sim bb_log bb_config)
