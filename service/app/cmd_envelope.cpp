@@ -3,6 +3,7 @@
 // cell over seeds, and the table for docs/FUSION.md (bb/eval/envelope.h).
 #include "cli.h"
 
+#include <bb/eval/doc_section.h>
 #include <bb/eval/envelope.h>
 
 #include <atomic>
@@ -53,27 +54,18 @@ std::string machineLine(double wall_s, int jobs)
 
 int updateFile(const std::string &path, const std::string &table)
 {
-	std::ifstream in(path);
-	if (!in) {
+	std::string s;
+	if (!eval::readDocument(path, &s)) {
 		std::fprintf(stderr, "bridgebox envelope: cannot read %s\n", path.c_str());
 		return -1;
 	}
-	std::stringstream ss;
-	ss << in.rdbuf();
-	std::string s = ss.str();
 	const std::string b = "<!-- envelope:begin -->\n", e = "<!-- envelope:end -->";
-	const size_t i = s.find(b), j = s.find(e);
-	if (i == std::string::npos || j == std::string::npos || j < i) {
+	if (!eval::replaceMarkedSection(&s, b, e, table)) {
 		std::fprintf(stderr, "bridgebox envelope: %s has no %s ... %s section\n", path.c_str(),
 			     "<!-- envelope:begin -->", e.c_str());
 		return -1;
 	}
-	s = s.substr(0, i + b.size()) + table + s.substr(j);
-	const std::string tmp = path + ".tmp";
-	std::ofstream out(tmp);
-	out << s;
-	out.close();
-	if (!out || rename(tmp.c_str(), path.c_str()) != 0) {
+	if (!eval::writeDocumentAtomically(path, s)) {
 		std::fprintf(stderr, "bridgebox envelope: cannot write %s\n", path.c_str());
 		return -1;
 	}

@@ -5,7 +5,7 @@
 # (vision_eval.h). Not part of the box's own path.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 add_library(bb_eval STATIC fusion_eval.cpp fusion_report.cpp envelope.cpp envelope_spec.cpp envelope_report.cpp
-  vision_eval_horizon.cpp vision_eval_marks.cpp)
+  vision_eval_horizon.cpp vision_eval_marks.cpp doc_section.cpp)
 target_include_directories(bb_eval PUBLIC include)
 target_include_directories(bb_eval SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(bb_eval PUBLIC bb_fusion bb_pipeline bb_ingest bb_log bb_config bb_core

@@ -7,6 +7,7 @@
 #include <bb/eval/vision_eval.h>
 
 #include <bb/core/camera_model.h>
+#include <bb/eval/doc_section.h>
 #include <bb/sim/frame_renderer.h>
 #include <bb/vision/horizon.h>
 
@@ -201,28 +202,13 @@ int updateSection(const std::string &path, const std::string &table)
 {
 	const std::string b = "<!-- vision-eval horizon begin -->\n", e = "<!-- vision-eval horizon end -->";
 	std::string s;
-	{
-		std::ifstream in(path);
-		if (in) {
-			std::stringstream ss;
-			ss << in.rdbuf();
-			s = ss.str();
-		} else {
-			s = "# Vision\n";
-		}
-	}
-	size_t i = s.find(b), j = s.find(e);
-	if (i == std::string::npos || j == std::string::npos || j < i) {
+	if (!readDocument(path, &s))
+		s = "# Vision\n";
+	if (!replaceMarkedSection(&s, b, e, table)) {
 		s += "\n## The horizon\n\n" + b + e + "\n";
-		i = s.find(b);
-		j = s.find(e);
+		replaceMarkedSection(&s, b, e, table);
 	}
-	s = s.substr(0, i + b.size()) + table + s.substr(j);
-	const std::string tmp = path + ".tmp";
-	std::ofstream out(tmp);
-	out << s;
-	out.close();
-	if (!out || std::rename(tmp.c_str(), path.c_str()) != 0) {
+	if (!writeDocumentAtomically(path, s)) {
 		std::fprintf(stderr, "bridgebox vision-eval horizon: cannot write %s\n", path.c_str());
 		return -EIO;
 	}

@@ -6,6 +6,7 @@
 // IALA marks of every colour scheme at ranges 50 m - 3 km, a close pair of
 // red cans, ships and a coast, under clear, haze, low sun and night, over
 // seeds (sea state, sun, positions) and three instants (waves, flashes).
+#include <bb/eval/doc_section.h>
 #include <bb/eval/vision_eval.h>
 
 #include <bb/sim/aid_appearance.h>
@@ -366,22 +367,14 @@ std::string markdown(const Figures *fig, int seeds, int instants)
 
 int updateBetweenMarkers(const std::string &path, const std::string &table)
 {
-	std::ifstream in(path);
-	std::stringstream all;
-	all << in.rdbuf();
-	std::string doc = all.str();
 	const std::string begin = "<!-- vision-eval marks begin -->\n", end = "<!-- vision-eval marks end -->";
-	const size_t i = doc.find(begin), j = doc.find(end);
-	if (!in || i == std::string::npos || j == std::string::npos || j < i) {
+	std::string doc;
+	if (!readDocument(path, &doc) || !replaceMarkedSection(&doc, begin, end, table)) {
 		std::fprintf(stderr, "vision-eval marks: %s: no %s ... %s section\n", path.c_str(),
 			     "<!-- vision-eval marks begin -->", end.c_str());
 		return -EINVAL;
 	}
-	doc.replace(i + begin.size(), j - i - begin.size(), table);
-	std::ofstream outf(path + ".tmp");
-	outf << doc;
-	outf.close();
-	if (!outf || std::rename((path + ".tmp").c_str(), path.c_str()) != 0) {
+	if (!writeDocumentAtomically(path, doc)) {
 		std::fprintf(stderr, "vision-eval marks: cannot write %s\n", path.c_str());
 		return -EIO;
 	}

@@ -152,7 +152,7 @@ PoseEstimate Fusion::imuLessPose(uint64_t t_ns) const
 	e.R_e_s = R_e_n * R_n_b * rotationShipFromBody().transpose();
 	e.p_e_es_m = p_a - e.R_e_s * p_.p_s_sa_m;
 	e.v_e_es_m_s = il_v_e_m_s_;
-	pose::applyCamera(extrinsics_, &e);
+	pose::applyCamera(extrinsics(), &e);
 	e.roll_deg = rad2deg(eu.roll_rad);
 	e.pitch_deg = rad2deg(eu.pitch_rad);
 	e.heading_deg = rad2deg(eu.yaw_rad);

@@ -91,11 +91,7 @@ PoseEstimate Fusion::poseAt(uint64_t t_ns) const
 		x.t_ns = t_ns;
 		extrapolated_ns = t_ns > newest_imu_ns_ ? t_ns - newest_imu_ns_ : 0;
 	}
-	// The camera as mounted by the filter's own estimate (the
-	// installation's until the camera aids).
-	pose::Extrinsics k = extrinsics_;
-	k.R_s_c = x_.R_s_c;
-	PoseEstimate e = pose::poseFromSample(x, k);
+	PoseEstimate e = pose::poseFromSample(x, extrinsics());
 	e.valid = valid;
 	e.extrapolated_ns = extrapolated_ns;
 	e.mode = status_.mode;

@@ -229,8 +229,9 @@ Pipeline::Pipeline(const Config &cfg, std::unique_ptr<FrameRenderer> renderer)
 	sp.expiry_s = cfg_.overlays.safety_text_expiry_s;
 	safety_->init(sp);
 	FrameRenderer *r = renderer_.get();
+	cam_ = cameraModelFromConfig(cfg_);
 	composer_ = std::make_unique<overlay::Composer>(
-		cameraModelFromConfig(cfg_), overlaySettingsFromConfig(cfg_),
+		cam_, overlaySettingsFromConfig(cfg_),
 		[r](const std::string &s, float px, bool bold) { return r ? r->measure(s, px, bold) : overlay::Vec2{}; });
 
 	input_sinks_.nmea.gnss = [this](const bb_gnss_fix &f) {
@@ -429,7 +430,7 @@ struct Pipeline::ChartView {
 
 void Pipeline::setCharts(const chart::ChartSet &set)
 {
-	chart_view_ = std::make_unique<ChartView>(set, cameraModelFromConfig(cfg_));
+	chart_view_ = std::make_unique<ChartView>(set, cam_);
 	if (chart_view_->index.build(chart_view_->set) < 0)
 		chart_view_.reset();
 	chart_quality_ = std::make_unique<chart::ChartQuality>();

@@ -69,18 +69,26 @@ void Pipeline::runVision(const uint8_t *rgb, int w, int h, uint64_t t_ns)
 	}
 	VisionResult v;
 	v.t_ns = t_ns;
-	if (vision_->process(rgb, w, h, t_ns, fusion_->poseAt(t_ns), &v) < 0)
+	// One prediction for both: the stage's search bands and the
+	// association (nothing is fused between them).
+	const pose::PoseEstimate p = fusion_->poseAt(t_ns);
+	if (vision_->process(rgb, w, h, t_ns, p, &v) < 0)
 		return;
 	v.t_ns = t_ns;
-	visionInput(v);
+	visionInputAt(v, p);
 }
 
 int Pipeline::visionInput(const VisionResult &v)
 {
+	visionInputAt(v, fusion_->poseAt(v.t_ns));
+	return 0;
+}
+
+void Pipeline::visionInputAt(const VisionResult &v, const pose::PoseEstimate &p)
+{
 	vision_st_.frames++;
-	const pose::PoseEstimate p = fusion_->poseAt(v.t_ns);
 	if (!p.valid)
-		return 0;
+		return;
 	if (v.horizon_found) {
 		vision_st_.horizons++;
 		fusion::CameraHorizon hz;
@@ -93,12 +101,12 @@ int Pipeline::visionInput(const VisionResult &v)
 	}
 	vision_st_.detections += v.detections.size();
 	if (v.detections.empty())
-		return 0;
+		return;
 
 	// The charted aids in view as the pose predicts them, drawn where the
 	// overlay draws them (frameInput: the sea surface plus half the
 	// charted height), with the pose's own uncertainty in pixels.
-	const CameraModel cam = cameraModelFromConfig(cfg_);
+	const CameraModel &cam = cam_;
 	const ShipConfig &ship = cfg_.installation.ship;
 	const double sea_h = pose::seaSurfacePoint(p, Eigen::Vector3d(ship.length_m / 2, 0, ship.draft_m)).h_m;
 	const Eigen::Vector3d sig_mount = fusion_->mountSigma_rad();
@@ -189,7 +197,6 @@ int Pipeline::visionInput(const VisionResult &v)
 	for (size_t i = 0; i < v.detections.size(); i++)
 		if (!in_gate_det[i])
 			vision_st_.unassociated++;
-	return 0;
 }
 
 } // namespace bb::pipeline

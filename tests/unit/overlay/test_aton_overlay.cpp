@@ -47,6 +47,7 @@ const CameraModel kCam(1920, 880, 796.32, 748.41, 961.72, 438.60, {0, 0, 0, 0, 0
 struct Drawn {
 	DrawList dl;
 	std::string label;
+	Composer::Stats st;
 };
 
 Drawn compose(const OverlayTarget &t)
@@ -58,9 +59,8 @@ Drawn compose(const OverlayTarget &t)
 	in.pose = levelPose();
 	in.targets = {t};
 	Drawn d;
-	Composer::Stats st;
-	c.compose(in, &d.dl, &st);
-	EXPECT_EQ(st.targets_drawn, 1);
+	c.compose(in, &d.dl, &d.st);
+	EXPECT_EQ(d.st.targets_drawn, 1);
 	for (const Text &x : d.dl.texts)
 		if (x.utf8.find("WRECK") != std::string::npos)
 			d.label = x.utf8;
@@ -176,24 +176,15 @@ TEST(SeenMarks, SymbolGoesWhereTheCameraSawItWithTicks)
 	// is centred on the detection, not on the projection, and carries four
 	// ticks toward its centre that an unseen aid does not have.
 	OverlayTarget t = aidAhead(kFromChart);
-	OverlaySettings s;
-	s.grid = s.range_rings = s.trajectory = s.horizon = s.heading_tape = s.state_panel = s.zoom = false;
-	Composer c(kCam, s, measure);
-	FrameInput in;
-	in.pose = levelPose();
-	in.targets = {t};
-	DrawList plain, seen;
-	Composer::Stats st0, st1;
-	c.compose(in, &plain, &st0);
-	ASSERT_EQ(st0.centres.size(), 1u);
-	const Vec2 projected = st0.centres[0].second;
-	in.targets[0].seen = true;
-	in.targets[0].seen_u_px = projected.x + 7;
-	in.targets[0].seen_v_px = projected.y - 3;
-	Composer c2(kCam, s, measure);
-	c2.compose(in, &seen, &st1);
-	ASSERT_EQ(st1.centres.size(), 1u);
-	EXPECT_NEAR(st1.centres[0].second.x, projected.x + 7, 1e-3);
-	EXPECT_NEAR(st1.centres[0].second.y, projected.y - 3, 1e-3);
-	EXPECT_EQ(axisAlignedSegments(seen), axisAlignedSegments(plain) + 4);
+	const Drawn plain = compose(t);
+	ASSERT_EQ(plain.st.centres.size(), 1u);
+	const Vec2 projected = plain.st.centres[0].second;
+	t.seen = true;
+	t.seen_u_px = projected.x + 7;
+	t.seen_v_px = projected.y - 3;
+	const Drawn seen = compose(t);
+	ASSERT_EQ(seen.st.centres.size(), 1u);
+	EXPECT_NEAR(seen.st.centres[0].second.x, projected.x + 7, 1e-3);
+	EXPECT_NEAR(seen.st.centres[0].second.y, projected.y - 3, 1e-3);
+	EXPECT_EQ(axisAlignedSegments(seen.dl), axisAlignedSegments(plain.dl) + 4);
 }

@@ -123,7 +123,14 @@ public:
 	// The filter's states with the covariance of their time, as it pushed
 	// them after each step (the past poseAt() interpolates).
 	const pose::PoseHistory &poseHistory() const { return history_; }
-	const pose::Extrinsics &extrinsics() const { return extrinsics_; }
+	// The installation with the camera as the filter mounts it now (the
+	// installation's R_s_c until the camera aids; NavState::R_s_c).
+	pose::Extrinsics extrinsics() const
+	{
+		pose::Extrinsics k = extrinsics_;
+		k.R_s_c = x_.R_s_c;
+		return k;
+	}
 	const FusionStatus &status() const { return status_; }
 	const FusionParams &params() const { return p_; }
 
@@ -222,7 +229,7 @@ private:
 
 	FusionParams p_;
 	Eigen::Matrix3d R_i_s_;  // ship axes into chip axes
-	pose::Extrinsics extrinsics_; // IMU and camera in the ship frame
+	pose::Extrinsics extrinsics_; // IMU and camera in the ship frame (the camera's mounting: x_.R_s_c)
 	Eigen::Vector3d l_i_sa_; // antenna lever arm from the IMU, chip axes
 	FusionStatus status_;
 

@@ -155,6 +155,7 @@ public:
 private:
 	int renderAndEmit(const uint8_t *rgb, int w, int h, uint64_t t_ns);
 	void runVision(const uint8_t *rgb, int w, int h, uint64_t t_ns);
+	void visionInputAt(const VisionResult &v, const pose::PoseEstimate &p);
 	overlay::FrameInput frameInput(uint64_t t_ns);
 	void routeInput(overlay::FrameInput *in);
 	void ecdisSentence(const bb_nmea_message &m, uint64_t t_ns);
@@ -165,6 +166,7 @@ private:
 	void safetyInput(uint64_t t_ns, overlay::FrameInput *in);
 
 	Config cfg_;
+	CameraModel cam_; // the installation's (its constructor scans the distortion: made once)
 	std::unique_ptr<FrameRenderer> renderer_;
 	std::unique_ptr<fusion::Fusion> fusion_;
 	std::unique_ptr<nav::TargetTable> nav_;
